@@ -1,0 +1,99 @@
+# Test registration. Two kinds of tests, one `ctest` runs both:
+#   - unit tests: plain GoogleTest executables, run directly, each case its own CTest test;
+#   - vcan tests (label `vcan`): need SocketCAN, so CTest runs them through tools/vcan-run, which
+#     gives them vcan0..vcanN-1 in a private network namespace, or inside a User-Mode Linux
+#     kernel where the host kernel has no CAN (our build and CI machines).
+
+find_package(GTest 1.12 REQUIRED)
+include(GoogleTest)
+
+set(CGW_VCAN_RUN ${PROJECT_SOURCE_DIR}/tools/vcan-run CACHE INTERNAL "")
+
+# ASan cannot start inside UML: its shadow memory range overlaps the address space UML gives a
+# process. So an ASan tree on a kernel without vcan cannot run vcan tests; the UBSan-only tree
+# (CGW_SANITIZE=undefined) runs them instead (.ci/run does both). This is decided here, at
+# configure time, loudly, not by skipping at run time.
+set(CGW_VCAN_TESTS_ENABLED ON)
+if(CGW_SANITIZERS MATCHES "address")
+  execute_process(COMMAND ${CGW_VCAN_RUN} --probe OUTPUT_VARIABLE _cgw_vcan_mode
+                  OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _cgw_probe_rc)
+  if(NOT _cgw_vcan_mode STREQUAL "direct")
+    set(CGW_VCAN_TESTS_ENABLED OFF)
+    message(WARNING "ASan build on a kernel without vcan: vcan tests are not registered in this "
+                    "tree (ASan cannot run under User-Mode Linux). Run them from a "
+                    "CGW_SANITIZE=undefined or unsanitized tree.")
+  endif()
+endif()
+
+set(CGW_GTEST_LIBS GTest::gmock GTest::gtest GTest::gtest_main)
+
+# cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...] [LABELS <label>...])
+function(cgw_add_unit_test name)
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "unit;${A_LABELS}" TIMEOUT 300)
+endfunction()
+
+# cgw_add_vcan_test(<name> SOURCES <src>... [LIBS <lib>...] [IFACES n] [TIMEOUT s])
+# One CTest test per executable: each run boots one UML instance (about 3 s).
+function(cgw_add_vcan_test name)
+  cmake_parse_arguments(A "" "IFACES;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT A_IFACES)
+    set(A_IFACES 1)
+  endif()
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  add_executable(${name} ${A_SOURCES})
+  target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(CGW_VCAN_TESTS_ENABLED)
+    _cgw_register_vcan(${name} ${A_IFACES} ${A_TIMEOUT} "${A_LABELS}"
+                       $<TARGET_FILE:${name}> --gtest_color=no)
+  endif()
+endfunction()
+
+# cgw_add_vcan_script_test(<name> COMMAND <cmd> [args...] [IFACES n] [TIMEOUT s]
+#                          [DEPENDS <target>...])
+# For tests written as scripts (candump/cansend clients, end-to-end runs of the binaries).
+function(cgw_add_vcan_script_test name)
+  cmake_parse_arguments(A "" "IFACES;TIMEOUT" "COMMAND;LABELS" ${ARGN})
+  if(NOT A_IFACES)
+    set(A_IFACES 1)
+  endif()
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  if(CGW_VCAN_TESTS_ENABLED)
+    _cgw_register_vcan(${name} ${A_IFACES} ${A_TIMEOUT} "${A_LABELS}" ${A_COMMAND})
+  endif()
+endfunction()
+
+function(_cgw_register_vcan name ifaces timeout labels)
+  add_test(NAME ${name}
+           COMMAND ${CGW_VCAN_RUN} --ifaces ${ifaces} --timeout ${timeout} -- ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  # CTest's own timeout is a backstop only: the runner times out first and cleans up its UML.
+  math(EXPR backstop "${timeout} + 60")
+  set_tests_properties(${name} PROPERTIES LABELS "vcan;${labels}" TIMEOUT ${backstop}
+    ENVIRONMENT "CGW_SOURCE_DIR=${PROJECT_SOURCE_DIR};CGW_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+# cgw_add_script_test(<name> COMMAND <cmd> [args...] [LABELS ...] [TIMEOUT s])
+# Host-side script tests (no CAN needed, or tests of the runner itself).
+function(cgw_add_script_test name)
+  cmake_parse_arguments(A "" "TIMEOUT" "COMMAND;LABELS" ${ARGN})
+  if(NOT A_TIMEOUT)
+    set(A_TIMEOUT 300)
+  endif()
+  add_test(NAME ${name} COMMAND ${A_COMMAND} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "script;${A_LABELS}" TIMEOUT ${A_TIMEOUT}
+    ENVIRONMENT "CGW_SOURCE_DIR=${PROJECT_SOURCE_DIR};CGW_BINARY_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
