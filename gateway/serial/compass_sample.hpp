@@ -1,0 +1,58 @@
+// One reading of the compass as the serial input delivers it to the pipeline: whatever the line
+// carried, converted at the input boundary to our units (degrees, microtesla, g) and still in
+// the SENSOR frame (docs/conventions.md: x forward, y right, z down, nominally the body frame;
+// the misalignment between them is what calib/ estimates and removes).
+//
+// Every measurement is optional because protocols differ (HMR3300 *H carries attitude only,
+// *M field only; OS5000 can carry everything). The arrival time comes from an injected clock.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+
+#include <Eigen/Core>
+
+namespace cgw::serial {
+
+using Clock = std::chrono::steady_clock;
+
+// Device-reported status (HMR3000 PTNTHPR letters, saturation, ...), as a bit set.
+enum class DeviceStatus : std::uint16_t {
+  none = 0,
+  heading_alarm = 1u << 0,   // the device flags its heading unusable
+  pitch_alarm = 1u << 1,
+  roll_alarm = 1u << 2,
+  field_saturated = 1u << 3,  // a magnetometer axis saturated (null XDR field)
+  field_warning = 1u << 4,    // magnitude outside the device's warn limits
+  tilt_warning = 1u << 5,
+  calibrating = 1u << 6,      // the device is in its own calibration/tuning mode
+};
+constexpr DeviceStatus operator|(DeviceStatus a, DeviceStatus b) noexcept {
+  return static_cast<DeviceStatus>(static_cast<std::uint16_t>(a) | static_cast<std::uint16_t>(b));
+}
+constexpr bool has(DeviceStatus set, DeviceStatus flag) noexcept {
+  return (static_cast<std::uint16_t>(set) & static_cast<std::uint16_t>(flag)) != 0;
+}
+
+// Which reference the device's own heading uses.
+enum class HeadingReference : std::uint8_t { magnetic, true_north };
+
+struct CompassSample {
+  Clock::time_point arrival{};
+
+  // The compass's own attitude of its SENSOR frame (it knows nothing of the mounting error).
+  std::optional<double> heading_sensor_deg;  // [0, 360), clockwise from north
+  HeadingReference heading_reference = HeadingReference::magnetic;
+  std::optional<double> pitch_sensor_deg;  // nose up positive
+  std::optional<double> roll_sensor_deg;   // right side down positive
+
+  // Magnetic field in the sensor frame, microtesla (1 gauss = 100 uT).
+  std::optional<Eigen::Vector3d> field_sensor_uT;
+  // Specific force measured by the device's accelerometer, sensor frame, in g.
+  std::optional<Eigen::Vector3d> accel_sensor_g;
+
+  DeviceStatus status = DeviceStatus::none;
+};
+
+}  // namespace cgw::serial
