@@ -10,7 +10,7 @@ Eigen::Matrix3d rotation_y(double a) noexcept {
   const double c = std::cos(a);
   const double s = std::sin(a);
   Eigen::Matrix3d r;
-  r << c, 0.0, s,  //
+  r << c, 0.0, s,     //
       0.0, 1.0, 0.0,  //
       -s, 0.0, c;
   return r;
@@ -21,7 +21,7 @@ Eigen::Matrix3d rotation_x(double b) noexcept {
   const double s = std::sin(b);
   Eigen::Matrix3d r;
   r << 1.0, 0.0, 0.0,  //
-      0.0, c, s,  //
+      0.0, c, s,       //
       0.0, -s, c;
   return r;
 }
