@@ -46,7 +46,7 @@ class CoverageTracker {
   void reset();
 
  private:
-  void refit();
+  bool refit();  // true when the frame was refitted and every stored sample re-binned
   void bin(const Eigen::Vector3d& field_sensor) noexcept;
 
   CoverageTrackerOptions opts_;

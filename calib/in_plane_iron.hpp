@@ -5,7 +5,12 @@
 // Units: the input field's units; frame: body x, y (the swing plane).
 #pragma once
 
+#include <optional>
+#include <span>
+
 #include <Eigen/Core>
+
+#include "calib/ellipse_fit.hpp"
 
 namespace cgw::calib {
 
@@ -23,5 +28,11 @@ struct InPlaneIron {
 // The in-plane correction applied to body-frame x, y components (z passes through).
 Eigen::Vector3d apply_in_plane_iron(const InPlaneIron& iron,
                                     const Eigen::Vector3d& field_body) noexcept;
+
+// The correction implied by an ellipse fitted to body x, y components.
+InPlaneIron in_plane_iron_from_ellipse(const EllipseFit& e) noexcept;
+
+// Fit the ellipse (algebraic, then geometric) to tilt-free body x, y components and convert it.
+std::optional<InPlaneIron> fit_in_plane_iron(std::span<const Eigen::Vector2d> body_xy);
 
 }  // namespace cgw::calib

@@ -35,4 +35,17 @@ Eigen::Vector3d to_sensor_frame(const Misalignment& m, const Eigen::Vector3d& v_
 // m_b = M^T * m_s: the exact compensation.
 Eigen::Vector3d to_body_frame(const Misalignment& m, const Eigen::Vector3d& v_sensor) noexcept;
 
+// The paper's small-angle compensation (its Eq. 2 rewritten in our convention):
+//     m_b ~= [1 0 -a; 0 1 -b; a b 1] * m_s.
+// Valid only for the paper's stated range (about +-20 arc-minutes); offered for comparison.
+Eigen::Matrix3d small_angle_body_from_sensor(const Misalignment& m) noexcept;
+Eigen::Vector3d to_body_frame_small_angle(const Misalignment& m,
+                                          const Eigen::Vector3d& v_sensor) noexcept;
+
+// Body z in the sensor frame, n = M e_z = (sin a, cos a sin b, cos a cos b): the normal of the
+// plane a swing about body z traces.
+Eigen::Vector3d body_z_in_sensor(const Misalignment& m) noexcept;
+// The inverse: alpha = asin(n_x), beta = atan2(n_y, n_z) for a unit-or-not n with n_z > 0.
+Misalignment misalignment_from_body_z(const Eigen::Vector3d& n_sensor) noexcept;
+
 }  // namespace cgw::calib

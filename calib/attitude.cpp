@@ -1,0 +1,93 @@
+#include "calib/attitude.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "calib/units.hpp"
+
+namespace cgw::calib {
+
+namespace {
+
+// The standard passive elementary rotations of the 3-2-1 sequence. R1 equals rotation_x of
+// misalignment.hpp; R2(theta) equals rotation_y(-theta) there (conventions.md writes Ry with
+// the paper's sign, which is the opposite of a nose-up pitch).
+Eigen::Matrix3d r2(double t) noexcept {
+  const double c = std::cos(t), s = std::sin(t);
+  Eigen::Matrix3d r;
+  r << c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c;
+  return r;
+}
+
+Eigen::Matrix3d r3(double t) noexcept {
+  const double c = std::cos(t), s = std::sin(t);
+  Eigen::Matrix3d r;
+  r << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0;
+  return r;
+}
+
+AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
+  AttitudeDeg a;
+  a.pitch_deg = rad_to_deg(std::atan2(-c(0, 2), std::hypot(c(1, 2), c(2, 2))));
+  a.roll_deg = rad_to_deg(std::atan2(c(1, 2), c(2, 2)));
+  a.heading_deg = wrap_360(rad_to_deg(std::atan2(c(0, 1), c(0, 0))));
+  return a;
+}
+
+}  // namespace
+
+Eigen::Matrix3d body_from_nav(double heading_rad, double pitch_rad, double roll_rad) noexcept {
+  return rotation_x(roll_rad) * r2(pitch_rad) * r3(heading_rad);
+}
+
+Eigen::Vector3d down_from_tilt(double pitch_rad, double roll_rad) noexcept {
+  const double cp = std::cos(pitch_rad);
+  return {-std::sin(pitch_rad), cp * std::sin(roll_rad), cp * std::cos(roll_rad)};
+}
+
+TiltDeg tilt_from_down(const Eigen::Vector3d& d) noexcept {
+  return {rad_to_deg(std::atan2(-d.x(), std::hypot(d.y(), d.z()))),
+          rad_to_deg(std::atan2(d.y(), d.z()))};
+}
+
+AttitudeDeg carrier_attitude_from_sensor(const Misalignment& m,
+                                         const AttitudeDeg& sensor) noexcept {
+  // C_body<-nav = C_body<-sensor * C_sensor<-nav = M^T * C_sensor<-nav.
+  const Eigen::Matrix3d sensor_from_nav = body_from_nav(
+      deg_to_rad(sensor.heading_deg), deg_to_rad(sensor.pitch_deg), deg_to_rad(sensor.roll_deg));
+  return attitude_from_body_from_nav(sensor_from_body(m).transpose() * sensor_from_nav);
+}
+
+TiltDeg carrier_tilt_from_sensor(const Misalignment& m, const TiltDeg& sensor) noexcept {
+  const Eigen::Vector3d down_sensor =
+      down_from_tilt(deg_to_rad(sensor.pitch_deg), deg_to_rad(sensor.roll_deg));
+  return tilt_from_down(sensor_from_body(m).transpose() * down_sensor);
+}
+
+double tilt_compensated_heading_deg(const Eigen::Vector3d& m,
+                                    const Eigen::Vector3d& down) noexcept {
+  // Horizontal field m_h = m - (m.d) d points to magnetic north, d x m to east; the body x axis
+  // has north component m_h.x and east component (d x m).x (both scaled by |m_h|).
+  const Eigen::Vector3d d = down.normalized();
+  const double east = d.y() * m.z() - d.z() * m.y();
+  const double north = m.x() - m.dot(d) * d.x();
+  return wrap_360(rad_to_deg(std::atan2(east, north)));
+}
+
+double wrap_360(double deg) noexcept {
+  double w = std::fmod(deg, 360.0);
+  if (w < 0.0) w += 360.0;
+  return w >= 360.0 ? 0.0 : w;
+}
+
+double wrap_180(double deg) noexcept {
+  const double w = wrap_360(deg);
+  return w > 180.0 ? w - 360.0 : w;
+}
+
+double true_heading_deg(double magnetic_heading_deg, double declination_deg) noexcept {
+  return wrap_360(magnetic_heading_deg + declination_deg);
+}
+
+}  // namespace cgw::calib

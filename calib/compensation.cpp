@@ -1,0 +1,59 @@
+#include "calib/compensation.hpp"
+
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "calib/units.hpp"
+
+namespace cgw::calib {
+
+Compensator::Compensator(const CommittedCalibration& cal) noexcept
+    : misalignment_(cal.misalignment),
+      body_from_sensor_(sensor_from_body(cal.misalignment).transpose()),
+      iron_matrix_(Eigen::Matrix2d::Identity()),
+      iron_offset_(Eigen::Vector2d::Zero()),
+      iron_on_(cal.iron_correction_enabled && cal.in_plane_iron.has_value()) {
+  if (iron_on_) {
+    iron_matrix_ = cal.in_plane_iron->soft_iron_correction;
+    iron_offset_ = cal.in_plane_iron->hard_iron_body_xy;
+  }
+}
+
+CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor,
+                                     const SensorTilt& tilt) const noexcept {
+  CarrierField out;
+  Eigen::Vector3d b = body_from_sensor_ * field_sensor;
+  if (iron_on_) b.head<2>() = iron_matrix_ * (b.head<2>() - iron_offset_);
+  out.field_body = b;
+
+  bool have_down = false;
+  Eigen::Vector3d down_body;
+  if (tilt.accel_sensor) {
+    down_body = body_from_sensor_ * -*tilt.accel_sensor;  // specific force points up
+    have_down = down_body.squaredNorm() > 0.0;
+  } else if (tilt.pitch_sensor_deg && tilt.roll_sensor_deg) {
+    down_body = body_from_sensor_ * down_from_tilt(deg_to_rad(*tilt.pitch_sensor_deg),
+                                                   deg_to_rad(*tilt.roll_sensor_deg));
+    have_down = true;
+  }
+  if (have_down) {
+    out.heading_magnetic_deg = tilt_compensated_heading_deg(b, down_body);
+    out.tilt_compensated = true;
+    out.carrier_tilt = tilt_from_down(down_body);
+  } else {
+    out.heading_magnetic_deg = wrap_360(rad_to_deg(std::atan2(-b.y(), b.x())));
+  }
+  return out;
+}
+
+AttitudeDeg Compensator::carrier_attitude(const AttitudeDeg& sensor) const noexcept {
+  return carrier_attitude_from_sensor(misalignment_, sensor);
+}
+
+CarrierField compensate_field(const CommittedCalibration& cal, const Eigen::Vector3d& field_sensor,
+                              const SensorTilt& tilt) noexcept {
+  return Compensator(cal).compensate(field_sensor, tilt);
+}
+
+}  // namespace cgw::calib

@@ -1,0 +1,259 @@
+#include "calib/ellipse_fit.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+namespace cgw::calib {
+
+namespace {
+
+struct Normalisation {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  double scale = 1.0;
+};
+
+Normalisation normalisation(std::span<const Eigen::Vector2d> points) noexcept {
+  Normalisation n;
+  for (const auto& p : points)
+    n.mean += p;
+  n.mean /= static_cast<double>(points.size());
+  double s = 0.0;
+  for (const auto& p : points)
+    s += (p - n.mean).squaredNorm();
+  n.scale = std::sqrt(s / static_cast<double>(points.size()));
+  return n;
+}
+
+// Keep a >= b and the angle in (-pi/2, pi/2].
+void canonicalise(EllipseFit& e) noexcept {
+  constexpr double kPi = std::numbers::pi;
+  if (e.semi_minor > e.semi_major) {
+    std::swap(e.semi_minor, e.semi_major);
+    e.angle_rad += kPi / 2.0;
+  }
+  e.angle_rad = std::remainder(e.angle_rad, kPi);
+  if (e.angle_rad <= -kPi / 2.0) e.angle_rad += kPi;
+}
+
+// Algebraic fit in normalised coordinates.
+std::optional<EllipseFit> algebraic_normalised(const std::vector<Eigen::Vector2d>& q) noexcept {
+  Eigen::Matrix3d s1 = Eigen::Matrix3d::Zero(), s2 = Eigen::Matrix3d::Zero(),
+                  s3 = Eigen::Matrix3d::Zero();
+  for (const auto& p : q) {
+    const Eigen::Vector3d d1(p.x() * p.x(), p.x() * p.y(), p.y() * p.y());
+    const Eigen::Vector3d d2(p.x(), p.y(), 1.0);
+    s1 += d1 * d1.transpose();
+    s2 += d1 * d2.transpose();
+    s3 += d2 * d2.transpose();
+  }
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu3(s3);
+  if (!lu3.isInvertible()) return std::nullopt;
+  const Eigen::Matrix3d t = -lu3.solve(s2.transpose());
+  const Eigen::Matrix3d m = s1 + s2 * t;
+  // Premultiply by the inverse of the constraint matrix C1 = [0 0 2; 0 -1 0; 2 0 0].
+  Eigen::Matrix3d mc;
+  mc.row(0) = m.row(2) / 2.0;
+  mc.row(1) = -m.row(1);
+  mc.row(2) = m.row(0) / 2.0;
+  const Eigen::EigenSolver<Eigen::Matrix3d> es(mc);
+  if (es.info() != Eigen::Success) return std::nullopt;
+  Eigen::Vector3d a1 = Eigen::Vector3d::Zero();
+  double best = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
+    const double cond = 4.0 * v(0) * v(2) - v(1) * v(1);
+    if (cond > best) {
+      best = cond;
+      a1 = v;
+    }
+  }
+  if (!(best > 0.0)) return std::nullopt;
+  const Eigen::Vector3d a2 = t * a1;
+  const double A = a1(0), B = a1(1), C = a1(2), D = a2(0), E = a2(1), F = a2(2);
+
+  Eigen::Matrix2d h;
+  h << 2.0 * A, B, B, 2.0 * C;
+  const Eigen::Vector2d c = h.ldlt().solve(Eigen::Vector2d(-D, -E));
+  const double f0 = F + (D * c.x() + E * c.y()) / 2.0;
+  Eigen::Matrix2d qf;
+  qf << A, B / 2.0, B / 2.0, C;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> qs(qf);
+  const Eigen::Vector2d mu = qs.eigenvalues();  // ascending: mu(0) -> major axis
+  if (!(mu(0) * -f0 > 0.0) || !(mu(1) * -f0 > 0.0)) return std::nullopt;
+  EllipseFit e;
+  e.centre = c;
+  e.semi_major = std::sqrt(-f0 / mu(0));
+  e.semi_minor = std::sqrt(-f0 / mu(1));
+  const Eigen::Vector2d major = qs.eigenvectors().col(0);
+  e.angle_rad = std::atan2(major.y(), major.x());
+  if (!e.centre.allFinite() || !std::isfinite(e.semi_major) || !std::isfinite(e.semi_minor)) {
+    return std::nullopt;
+  }
+  canonicalise(e);
+  return e;
+}
+
+struct Foot {
+  Eigen::Vector2d point;
+  Eigen::Vector2d dt;  // d point / d t
+};
+
+Foot foot(const EllipseFit& e, double t) noexcept {
+  const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
+  const double ct = std::cos(t), st = std::sin(t);
+  const double lx = e.semi_major * ct, ly = e.semi_minor * st;
+  Foot f;
+  f.point = e.centre + Eigen::Vector2d(c * lx - s * ly, s * lx + c * ly);
+  const double dx = -e.semi_major * st, dy = e.semi_minor * ct;
+  f.dt = Eigen::Vector2d(c * dx - s * dy, s * dx + c * dy);
+  return f;
+}
+
+double cost_of(const EllipseFit& e, const std::vector<Eigen::Vector2d>& q,
+               const std::vector<double>& t) noexcept {
+  double cost = 0.0;
+  for (std::size_t i = 0; i < q.size(); ++i)
+    cost += (q[i] - foot(e, t[i]).point).squaredNorm();
+  return cost;
+}
+
+// Levenberg-Marquardt over (cx, cy, a, b, phi, t_1..t_N), t eliminated by the Schur complement.
+// Returns the final sum of squared orthogonal distances.
+double refine(EllipseFit& e, const std::vector<Eigen::Vector2d>& q, int max_iterations) {
+  using Vec5 = Eigen::Matrix<double, 5, 1>;
+  using Mat5 = Eigen::Matrix<double, 5, 5>;
+  const std::size_t n = q.size();
+  std::vector<double> t(n);
+  {
+    const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d d = q[i] - e.centre;
+      const double lx = c * d.x() + s * d.y(), ly = -s * d.x() + c * d.y();
+      t[i] = std::atan2(ly / e.semi_minor, lx / e.semi_major);
+    }
+  }
+  double cost = cost_of(e, q, t);
+  double lambda = 1e-3;
+  std::vector<double> t_new(n), vi(n), rt(n);
+  std::vector<Vec5> wi(n);
+  for (int it = 0; it < max_iterations && cost > 0.0; ++it) {
+    Mat5 u = Mat5::Zero();
+    Vec5 g = Vec5::Zero();
+    const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double ct = std::cos(t[i]), st = std::sin(t[i]);
+      const Foot f = foot(e, t[i]);
+      const Eigen::Vector2d r = q[i] - f.point;
+      // d point / d (cx, cy, a, b, phi)
+      Eigen::Matrix<double, 2, 5> jg;
+      const double lx = e.semi_major * ct, ly = e.semi_minor * st;
+      jg << 1.0, 0.0, c * ct, -s * st, -s * lx - c * ly,  //
+          0.0, 1.0, s * ct, c * st, c * lx - s * ly;
+      u += jg.transpose() * jg;
+      g += jg.transpose() * r;
+      wi[i] = jg.transpose() * f.dt;
+      vi[i] = f.dt.squaredNorm();
+      rt[i] = f.dt.dot(r);
+    }
+    bool accepted = false;
+    for (int tries = 0; tries < 10 && !accepted; ++tries) {
+      Mat5 a = u;
+      Vec5 b = g;
+      const double floor = 1e-12 * u.trace() / 5.0;
+      for (int k = 0; k < 5; ++k)
+        a(k, k) += lambda * (u(k, k) + floor) + floor;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = vi[i] * (1.0 + lambda) + 1e-300;
+        a -= wi[i] * wi[i].transpose() / v;
+        b -= wi[i] * (rt[i] / v);
+      }
+      const Vec5 dg = a.ldlt().solve(b);
+      if (!dg.allFinite()) {
+        lambda *= 10.0;
+        continue;
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = vi[i] * (1.0 + lambda) + 1e-300;
+        t_new[i] = t[i] + (rt[i] - wi[i].dot(dg)) / v;
+      }
+      EllipseFit trial = e;
+      trial.centre += dg.head<2>();
+      trial.semi_major += dg(2);
+      trial.semi_minor += dg(3);
+      trial.angle_rad += dg(4);
+      if (!(trial.semi_major > 0.0) || !(trial.semi_minor > 0.0)) {
+        lambda *= 10.0;
+        continue;
+      }
+      const double trial_cost = cost_of(trial, q, t_new);
+      if (trial_cost <= cost) {
+        const double gain = cost - trial_cost;
+        e = trial;
+        t.swap(t_new);
+        cost = trial_cost;
+        lambda = std::max(lambda / 10.0, 1e-12);
+        accepted = true;
+        ++e.iterations;
+        if (gain <= 1e-15 * (cost + 1e-300) || dg.norm() < 1e-14) return cost;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!accepted) return cost;
+  }
+  return cost;
+}
+
+}  // namespace
+
+std::optional<EllipseFit> fit_ellipse_algebraic(std::span<const Eigen::Vector2d> points) {
+  if (points.size() < 5) return std::nullopt;
+  const Normalisation nz = normalisation(points);
+  if (!(nz.scale > 0.0)) return std::nullopt;
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(points.size());
+  for (const auto& p : points)
+    q.emplace_back((p - nz.mean) / nz.scale);
+  auto e = algebraic_normalised(q);
+  if (!e) return std::nullopt;
+  e->centre = nz.mean + nz.scale * e->centre;
+  e->semi_major *= nz.scale;
+  e->semi_minor *= nz.scale;
+  double s = 0.0;
+  for (const auto& p : points) {
+    const double c = std::cos(e->angle_rad), sn = std::sin(e->angle_rad);
+    const Eigen::Vector2d d = p - e->centre;
+    const double lx = (c * d.x() + sn * d.y()) / e->semi_major;
+    const double ly = (-sn * d.x() + c * d.y()) / e->semi_minor;
+    // First-order distance to the ellipse, for the report only.
+    const double r = std::hypot(lx, ly);
+    s += std::pow((r - 1.0) * std::min(e->semi_major, e->semi_minor), 2);
+  }
+  e->residual_rms = std::sqrt(s / static_cast<double>(points.size()));
+  return e;
+}
+
+std::optional<EllipseFit> fit_ellipse(std::span<const Eigen::Vector2d> points, int max_iterations) {
+  if (points.size() < 5) return std::nullopt;
+  const Normalisation nz = normalisation(points);
+  if (!(nz.scale > 0.0)) return std::nullopt;
+  std::vector<Eigen::Vector2d> q;
+  q.reserve(points.size());
+  for (const auto& p : points)
+    q.emplace_back((p - nz.mean) / nz.scale);
+  auto e = algebraic_normalised(q);
+  if (!e) return std::nullopt;
+  const double cost = refine(*e, q, max_iterations);
+  canonicalise(*e);
+  e->residual_rms = nz.scale * std::sqrt(cost / static_cast<double>(q.size()));
+  e->centre = nz.mean + nz.scale * e->centre;
+  e->semi_major *= nz.scale;
+  e->semi_minor *= nz.scale;
+  return e;
+}
+
+}  // namespace cgw::calib
