@@ -13,6 +13,7 @@ add_library(cgw_calib STATIC
   estimator_options.cpp
   in_plane_iron.cpp
   misalignment.cpp
+  noise_estimate.cpp
   paper_method.cpp
   plane_fit.cpp
   quality.cpp

@@ -27,6 +27,8 @@ Eigen::Matrix3d r3(double t) noexcept {
   return r;
 }
 
+}  // namespace
+
 AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
   AttitudeDeg a;
   a.pitch_deg = rad_to_deg(std::atan2(-c(0, 2), std::hypot(c(1, 2), c(2, 2))));
@@ -34,8 +36,6 @@ AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
   a.heading_deg = wrap_360(rad_to_deg(std::atan2(c(0, 1), c(0, 0))));
   return a;
 }
-
-}  // namespace
 
 Eigen::Matrix3d body_from_nav(double heading_rad, double pitch_rad, double roll_rad) noexcept {
   return rotation_x(roll_rad) * r2(pitch_rad) * r3(heading_rad);

@@ -25,6 +25,9 @@ struct TiltDeg {
 // C_body<-nav = R1(roll) R2(pitch) R3(heading) (passive), angles in radians.
 Eigen::Matrix3d body_from_nav(double heading_rad, double pitch_rad, double roll_rad) noexcept;
 
+// Heading/pitch/roll of a C_body<-nav matrix (the inverse of body_from_nav).
+AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& body_from_nav) noexcept;
+
 // The gravity (down) direction in a frame with the given pitch and roll (unit vector).
 Eigen::Vector3d down_from_tilt(double pitch_rad, double roll_rad) noexcept;
 // Pitch and roll of a frame in which the down direction is `down` (any length > 0).

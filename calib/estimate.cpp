@@ -10,6 +10,7 @@
 #include "calib/accel_check.hpp"
 #include "calib/deviation.hpp"
 #include "calib/in_plane_iron.hpp"
+#include "calib/noise_estimate.hpp"
 #include "calib/paper_method.hpp"
 #include "calib/swing_geometry.hpp"
 #include "calib/units.hpp"
@@ -86,7 +87,6 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
   r.circle_centre_sensor = geometry->circle_centre_sensor;
 
   // In-plane iron on the tilt-free body x, y components.
-  double in_plane_noise = geometry->circle ? geometry->circle->residual_rms : 0.0;
   if (opts.fit_in_plane_iron && r.coverage_deg >= opts.thresholds.min_iron_coverage_deg) {
     const Eigen::Matrix3d body_from_sensor = sensor_from_body(r.misalignment).transpose();
     std::vector<Eigen::Vector2d> xy;
@@ -99,7 +99,6 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
     }
     r.in_plane_iron = fit_in_plane_iron(xy);
     if (r.in_plane_iron) {
-      in_plane_noise = r.in_plane_iron->residual_rms;
       r.deviation = deviation_coefficients(*r.in_plane_iron, xy, refs);
     }
   }
@@ -110,7 +109,12 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
   diag.radius = r.radius;
   diag.field_magnitude = std::hypot(r.radius, r.plane_offset);
   diag.out_of_plane_rms = plane.residual_rms;
-  diag.in_plane_noise = in_plane_noise;
+  std::vector<double> out_of_plane;
+  out_of_plane.reserve(points.size());
+  for (const auto& p : points)
+    out_of_plane.push_back(plane.normal.dot(p - plane.centroid));
+  diag.noise_sigma = sequential_noise_sigma(out_of_plane);
+  r.noise_sigma = diag.noise_sigma;
   diag.misalignment = r.misalignment;
   diag.converged = converged;
   if (r.accel_check) diag.accel_angle_deg = rad_to_deg(r.accel_check->angle_between_rad);

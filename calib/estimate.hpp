@@ -11,7 +11,9 @@
 
 namespace cgw::calib {
 
-// Never throws on bad data: degenerate input yields a `rejected` result with reasons.
+// Samples must be in time order (the not_planar test compares the out-of-plane residual with
+// the sample-to-sample noise). Never throws on bad data: degenerate input yields a `rejected`
+// result with reasons.
 CalibrationResult estimate(std::span<const CalibrationSample> samples,
                            const EstimatorOptions& opts = {});
 

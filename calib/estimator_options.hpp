@@ -19,13 +19,13 @@ std::string_view to_string(Method m) noexcept;
 std::optional<Method> method_from_string(std::string_view name) noexcept;
 
 // Default thresholds; docs/calibration.md explains each.
-inline constexpr std::size_t kMinSamples = 20;        // below: too_few_samples, rejected
-inline constexpr double kGoodCoverageDeg = 300.0;     // below: insufficient_coverage, poor
-inline constexpr double kMinCoverageDeg = 90.0;       // below: insufficient_coverage, rejected
-inline constexpr double kMaxContiguousGapDeg = 10.0;  // a wider gap between samples is uncovered
-inline constexpr double kMinRadiusRatio = 0.05;       // R / |field| below: parallel, rejected
-inline constexpr double kPoorRadiusRatio = 0.15;      // R / |field| below: parallel, poor
-inline constexpr double kNotPlanarNoiseRatio = 4.0;   // residual / in-plane noise above: not_planar
+inline constexpr std::size_t kMinSamples = 20;         // below: too_few_samples, rejected
+inline constexpr double kGoodCoverageDeg = 300.0;      // below: insufficient_coverage, poor
+inline constexpr double kMinCoverageDeg = 90.0;        // below: insufficient_coverage, rejected
+inline constexpr double kMaxContiguousGapDeg = 10.0;   // a wider gap between samples is uncovered
+inline constexpr double kMinRadiusRatio = 0.05;        // R / |field| below: parallel, rejected
+inline constexpr double kPoorRadiusRatio = 0.15;       // R / |field| below: parallel, poor
+inline constexpr double kNotPlanarNoiseRatio = 4.0;    // residual / sample noise: not_planar
 inline constexpr double kNotPlanarMinRelative = 2e-3;  // ... and residual / R above this
 inline constexpr double kMaxAngleDeg = 20.0;           // |alpha|,|beta| above: angles_out_of_range
 inline constexpr double kAccelDisagreeDeg = 1.0;       // accel vs magnetic normal: accel_disagrees

@@ -26,9 +26,10 @@ Verdict judge(const Diagnostics& d, const EstimatorOptions& opts) {
   } else if (ratio < t.poor_radius_ratio) {
     flag(Reason::field_nearly_parallel_to_axis, Quality::poor);
   }
-  // Out-of-plane scatter far above the in-plane scatter: the samples do not lie on one plane.
-  // The relative floor keeps noise-free (rounding-level) data from tripping the ratio.
-  if (d.out_of_plane_rms > t.not_planar_noise_ratio * d.in_plane_noise &&
+  // Out-of-plane scatter far above the sample-to-sample noise: the out-of-plane motion is smooth,
+  // i.e. the carrier tilted while turning or the sensor moved. The relative floor keeps
+  // noise-free (rounding-level) data from tripping the ratio.
+  if (d.out_of_plane_rms > t.not_planar_noise_ratio * d.noise_sigma &&
       d.out_of_plane_rms > t.not_planar_min_relative * d.radius) {
     flag(Reason::not_planar, Quality::rejected);
   }

@@ -21,7 +21,7 @@ struct Diagnostics {
   double radius = 0.0;            // in-plane radius R
   double field_magnitude = 0.0;   // |field| estimate, sqrt(R^2 + plane_offset^2)
   double out_of_plane_rms = 0.0;  // of the TLS plane (a property of the data, not the method)
-  double in_plane_noise = 0.0;    // RMS residual of the in-plane circle/ellipse fit
+  double noise_sigma = 0.0;       // sample-to-sample noise along the normal (noise_estimate.hpp)
   Misalignment misalignment;
   bool converged = true;                  // false: paper method hit max_iterations
   std::optional<double> accel_angle_deg;  // accelerometer vs magnetic body z

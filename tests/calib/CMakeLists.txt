@@ -1,3 +1,8 @@
 cgw_add_unit_test(calib_misalignment_test SOURCES misalignment_test.cpp LIBS cgw::calib)
 cgw_add_unit_test(calib_paper_method_test SOURCES paper_method_test.cpp LIBS cgw::calib)
 cgw_add_unit_test(calib_plane_fit_test SOURCES plane_fit_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_estimate_test SOURCES estimate_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_fits_test SOURCES fits_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_attitude_compensation_test SOURCES attitude_compensation_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_accel_check_test SOURCES accel_check_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_coverage_tracker_test SOURCES coverage_tracker_test.cpp LIBS cgw::calib)
