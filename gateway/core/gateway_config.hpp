@@ -1,0 +1,132 @@
+// The gateway's settings as one value: what the TOML file (--config) and the command line set,
+// already validated (gateway/core/config_loader.hpp builds it). Every member has the default
+// that docs/configuration.md and gateway/compass-gateway.example.toml document; with the
+// defaults the gateway uses exactly the CAN IDs of the shipped DBC.
+//
+// Units are in the member names or types: rates in Hz, angles in degrees (user-facing settings),
+// durations as std::chrono types, the magnetometer scale in microtesla per device unit.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "calib/estimator_options.hpp"
+#include "can/id_scheme.hpp"
+#include "can/message_catalog.hpp"
+#include "can/protocol_enums.hpp"
+
+namespace cgw::gateway {
+
+// The serial protocols, with the simulator's names (compass-sim --protocol).
+enum class SerialProtocol : std::uint8_t { hmr3300, hmr3000, os5000, nmea };
+
+// The order of the two tilt fields in an HMR3300 *H line (sources disagree).
+enum class PitchRollOrder : std::uint8_t { pitch_roll, roll_pitch };
+
+// How the misalignment is removed: the exact inverse M^T (default) or the seed paper's
+// small-angle form (valid only for about +-20 arc-minutes; docs/conventions.md).
+enum class CompensationMethod : std::uint8_t { exact, small_angle };
+
+enum class LogLevel : std::uint8_t { trace, debug, info, warn, error, critical, off };
+
+// Limits of a calibration session, shared by the configuration checks and the session.
+inline constexpr std::int64_t kMaxCalibrationTimeoutS = 3600;
+inline constexpr std::uint32_t kMaxSessionSamples = 50000;
+
+struct SerialSettings {
+  std::string device = "/dev/ttyUSB0";
+  int baud = 19200;
+  SerialProtocol protocol = SerialProtocol::hmr3300;
+  PitchRollOrder pitch_roll_order = PitchRollOrder::pitch_roll;
+  // Microtesla per unit the device sends (HMR3300 *M counts, XDR values, OS5000 values); unset:
+  // the protocol parser's documented default.
+  std::optional<double> magnetometer_scale_uT;
+  std::chrono::milliseconds no_data_timeout{1000};
+  bool accept_missing_checksum = false;  // NMEA sentences without *hh
+  // Identity of the physical compass recorded in the calibration file; empty: the device path.
+  std::string sensor_id;
+
+  friend bool operator==(const SerialSettings&, const SerialSettings&) = default;
+};
+
+struct CanSettings {
+  std::string interface = "can0";
+  std::uint8_t node_id = 0;
+  // Unset: the default base of the frame format (can/id_scheme.hpp), which the shipped DBC uses.
+  std::optional<std::uint32_t> base_id;
+  bool extended_ids = false;
+
+  friend bool operator==(const CanSettings&, const CanSettings&) = default;
+};
+
+// The identifier plan these settings select (validated by the loader with can::validate).
+constexpr can::IdScheme id_scheme(const CanSettings& s) noexcept {
+  can::IdScheme scheme = can::default_scheme(s.extended_ids, s.node_id);
+  if (s.base_id) scheme.base_id = *s.base_id;
+  return scheme;
+}
+
+// A message's default rate: the catalog's cycle time (GenMsgCycleTime of the shipped DBC).
+constexpr double catalog_rate_hz(can::MessageKind kind, bool fast = false) noexcept {
+  const auto& spec = can::message_spec(kind);
+  return 1000.0 / static_cast<double>(fast ? spec.fast_cycle_time_ms : spec.cycle_time_ms);
+}
+
+// Transmission rates of the periodic messages. CalibrationResult and GatewayCommandAck are sent
+// on events, not periodically, so they have no rate.
+struct RateSettings {
+  double compass_heading_hz = catalog_rate_hz(can::MessageKind::compass_heading);
+  double compass_field_hz = catalog_rate_hz(can::MessageKind::compass_field);
+  double compass_field_raw_hz = catalog_rate_hz(can::MessageKind::compass_field_raw);
+  // While a calibration collects or computes, and otherwise.
+  double calibration_status_active_hz = catalog_rate_hz(can::MessageKind::calibration_status, true);
+  double calibration_status_idle_hz = catalog_rate_hz(can::MessageKind::calibration_status);
+  double gateway_health_hz = catalog_rate_hz(can::MessageKind::gateway_health);
+
+  friend bool operator==(const RateSettings&, const RateSettings&) = default;
+};
+
+struct OutputSettings {
+  can::HeadingReference heading_reference = can::HeadingReference::magnetic;
+  double declination_deg = 0.0;  // east positive; used for true heading
+  CompensationMethod compensation = CompensationMethod::exact;
+  bool iron_correction = false;  // apply the committed in-plane hard/soft iron correction
+  bool raw_field = true;         // send CompassFieldRaw
+
+  friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
+};
+
+struct CalibrationSettings {
+  std::filesystem::path file = "/var/lib/compass-gateway/calibration.json";
+  std::chrono::seconds timeout{300};   // StartCalibration with Argument 0
+  double target_coverage_deg = 360.0;  // auto-finish when reached (with min_samples)
+  std::uint32_t min_samples = 60;
+  double max_angle_deg = calib::kMaxAngleDeg;  // |alpha|, |beta| above: angles_out_of_range
+  calib::Method method = calib::Method::plane;
+  std::optional<std::int32_t> access_key;  // required in Argument of Commit/Revert when set
+  bool allow_sensor_mode_switch = true;    // HMR3300 *H -> *M for the session and back
+
+  friend bool operator==(const CalibrationSettings&, const CalibrationSettings&) = default;
+};
+
+struct LogSettings {
+  LogLevel level = LogLevel::info;
+
+  friend bool operator==(const LogSettings&, const LogSettings&) = default;
+};
+
+struct GatewayConfig {
+  SerialSettings serial;
+  CanSettings can;
+  RateSettings rates;
+  OutputSettings output;
+  CalibrationSettings calibration;
+  LogSettings log;
+
+  friend bool operator==(const GatewayConfig&, const GatewayConfig&) = default;
+};
+
+}  // namespace cgw::gateway
