@@ -1,0 +1,131 @@
+// compass-calibrate: offline misalignment calibration of a compass swing recorded as CSV.
+// Usage and formats: docs/calibration.md. Exit status 0 (good/poor), 3 (rejected, JSON still
+// printed), 2 (bad input or usage).
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "calib/estimate.hpp"
+#include "calib/units.hpp"
+#include "tools/compass-calibrate/csv_reader.hpp"
+#include "tools/compass-calibrate/result_json.hpp"
+#include "tools/compass-calibrate/svg_plot.hpp"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitRejected = 3;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace cgw::calib;
+  CLI::App app{
+      "Estimate the installation misalignment (alpha, beta) of a compass from a swing: the "
+      "carrier turned about its own z axis in one plane while the compass logged its field.\n"
+      "Prints one JSON object on stdout. Exit status 0 good/poor, 3 rejected, 2 bad input.",
+      "compass-calibrate"};
+  std::string input;
+  std::string method_name = "plane";
+  EstimatorOptions opts;
+  bool skip_invalid = false;
+  bool verbose = false;
+  std::string plot;
+  std::string field_unit = "input units";
+  app.add_option("input", input, "CSV file with a header row (mx,my,mz required), or - for stdin")
+      ->required();
+  app.add_option("--method", method_name, "estimator: plane (one-step TLS, default) or paper")
+      ->check(CLI::IsMember({"plane", "paper"}));
+  app.add_option("--max-iterations", opts.max_iterations, "paper method: iteration limit")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  app.add_option("--tolerance", opts.tolerance_deg,
+                 "paper method: stop when both increments are below DEG")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--max-angle", opts.max_angle_deg,
+                 "reject when |alpha| or |beta| exceeds DEG (angles_out_of_range)")
+      ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
+  app.add_flag("--skip-invalid", skip_invalid,
+               "skip malformed rows (counted in skipped_rows) instead of failing");
+  app.add_option("--plot", plot, "write an SVG figure of the data and the result to FILE.svg");
+  app.add_option("--field-unit", field_unit, "unit of mx,my,mz for the plot's axis labels, e.g. uT")
+      ->capture_default_str();
+  app.add_flag("-v,--verbose", verbose, "human-readable summary and every skipped row on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  opts.method = *method_from_string(method_name);
+
+  cli::CsvResult csv;
+  if (input == "-") {
+    csv = cli::read_calibration_csv(std::cin, skip_invalid);
+  } else {
+    std::ifstream f(input);
+    if (!f) {
+      std::cerr << "compass-calibrate: cannot open '" << input << "': " << std::strerror(errno)
+                << "\n";
+      return kExitBadInput;
+    }
+    csv = cli::read_calibration_csv(f, skip_invalid);
+  }
+  const std::string source = input == "-" ? "<stdin>" : input;
+  if (!csv.ok) {
+    std::cerr << "compass-calibrate: " << source << ": " << csv.error.message << "\n";
+    return kExitBadInput;
+  }
+  if (verbose) {
+    for (const auto& e : csv.data.skipped) {
+      std::cerr << "compass-calibrate: " << source << ": skipped " << e.message << "\n";
+    }
+  }
+  if (csv.data.samples.empty()) {
+    std::cerr << "compass-calibrate: " << source << ": no data rows"
+              << (csv.data.skipped_rows ? " (all " + std::to_string(csv.data.skipped_rows) +
+                                              " rows were invalid and skipped)"
+                                        : std::string())
+              << "\n";
+    return kExitBadInput;
+  }
+
+  const CalibrationResult result = estimate(csv.data.samples, opts);
+  std::cout << cli::result_to_json(result, csv.data.skipped_rows).dump(2) << std::endl;
+
+  if (verbose) {
+    std::cerr << "compass-calibrate: " << to_string(result.quality) << ": alpha "
+              << rad_to_deg(result.misalignment.alpha_rad) << " deg, beta "
+              << rad_to_deg(result.misalignment.beta_rad) << " deg, coverage "
+              << result.coverage_deg << " deg\n";
+    if (result.deviation) {
+      std::cerr << "compass-calibrate: predicted peak heading error "
+                << result.deviation->peak_error_before_deg << " deg without, "
+                << result.deviation->peak_error_after_deg << " deg with the iron correction\n";
+    }
+  }
+  if (!plot.empty()) {
+    std::ofstream out(plot);
+    const std::string name = source.substr(source.find_last_of('/') + 1);
+    out << cli::render_calibration_svg(csv.data.samples, result,
+                                       {"compass-calibrate: " + name, field_unit});
+    out.close();
+    if (!out) {
+      std::cerr << "compass-calibrate: cannot write plot '" << plot << "': " << std::strerror(errno)
+                << "\n";
+      return kExitBadInput;
+    }
+  }
+  return result.quality == Quality::rejected ? kExitRejected : kExitOk;
+}
