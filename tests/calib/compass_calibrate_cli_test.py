@@ -1,0 +1,184 @@
+#!/usr/bin/python3
+"""End-to-end tests of the compass-calibrate binary: JSON keys exactly as documented, exit
+statuses 0/2/3, error messages naming line and column, --skip-invalid counting, stdin, --plot.
+
+Usage: compass_calibrate_cli_test.py <compass-calibrate binary> <tests/data/calib directory>
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+import xml.etree.ElementTree as ET
+
+BIN = sys.argv[1] if len(sys.argv) > 1 else "compass-calibrate"
+DATA = sys.argv[2] if len(sys.argv) > 2 else "tests/data/calib"
+
+KEYS = ["method", "alpha_deg", "beta_deg", "sigma_alpha_deg", "sigma_beta_deg", "samples",
+        "skipped_rows", "coverage_deg", "largest_gap_deg", "radius", "plane_offset",
+        "residual_rms", "quality", "reasons", "normal", "iterations", "hard_iron",
+        "deviation_deg", "accel_check_deg"]
+
+
+def run(*args, stdin=None):
+    p = subprocess.run([BIN, *args], input=stdin, capture_output=True, text=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr
+
+
+def data(name):
+    return os.path.join(DATA, name)
+
+
+class Output(unittest.TestCase):
+    def test_keys_are_exactly_the_documented_ones_in_order(self):
+        rc, out, err = run(data("example_swing.csv"))
+        self.assertEqual(rc, 0, err)
+        j = json.loads(out)
+        self.assertEqual(list(j.keys()), KEYS)
+        self.assertEqual(j["method"], "plane")
+        self.assertEqual(j["quality"], "good")
+        self.assertEqual(j["reasons"], [])
+        self.assertEqual(j["samples"], 360)
+        self.assertEqual(j["skipped_rows"], 0)
+        self.assertEqual(len(j["normal"]), 3)
+        self.assertEqual(len(j["iterations"]), 1)
+        self.assertEqual(list(j["iterations"][0].keys()), ["alpha_deg", "beta_deg"])
+        self.assertEqual(len(j["hard_iron"]), 3)
+        self.assertEqual(list(j["deviation_deg"].keys()), ["A", "B", "C", "D", "E"])
+        self.assertIsInstance(j["accel_check_deg"], dict)
+
+    def test_values_match_the_example_swing(self):
+        # make_examples.py: alpha 1.2, beta -2.1 deg, hard iron (3, -1.5), reference 1 deg off.
+        j = json.loads(run(data("example_swing.csv"))[1])
+        self.assertAlmostEqual(j["alpha_deg"], 1.2, delta=5 * j["sigma_alpha_deg"])
+        self.assertAlmostEqual(j["beta_deg"], -2.1, delta=5 * j["sigma_beta_deg"])
+        self.assertGreater(j["sigma_alpha_deg"], 0.0)
+        self.assertLess(j["sigma_alpha_deg"], 0.05)
+        self.assertAlmostEqual(j["coverage_deg"], 360.0, delta=1e-6)
+        self.assertAlmostEqual(j["hard_iron"][0], 3.0, delta=0.1)
+        self.assertAlmostEqual(j["hard_iron"][1], -1.5, delta=0.1)
+        self.assertAlmostEqual(j["deviation_deg"]["A"], 1.0, delta=0.1)
+        self.assertAlmostEqual(j["accel_check_deg"]["alpha_deg"], 1.2, delta=0.05)
+
+    def test_stdin_gives_the_same_answer(self):
+        with open(data("example_swing.csv")) as f:
+            text = f.read()
+        rc, out, _ = run("-", stdin=text)
+        self.assertEqual(rc, 0)
+        self.assertEqual(json.loads(out), json.loads(run(data("example_swing.csv"))[1]))
+
+    def test_column_order_is_free(self):
+        with open(data("example_swing.csv")) as f:
+            lines = [l.rstrip("\n") for l in f if not l.startswith("#")]
+        header = lines[0].split(",")
+        order = list(reversed(range(len(header))))
+        text = "\n".join(",".join(l.split(",")[i] for i in order) for l in lines) + "\n"
+        j = json.loads(run("-", stdin=text)[1])
+        self.assertAlmostEqual(j["alpha_deg"], json.loads(run(data("example_swing.csv"))[1])["alpha_deg"],
+                               places=12)
+
+    def test_paper_method_lists_its_iterations(self):
+        rc, out, _ = run("--method", "paper", "--tolerance", "1e-9", data("example_swing.csv"))
+        self.assertEqual(rc, 0)
+        j = json.loads(out)
+        self.assertEqual(j["method"], "paper")
+        self.assertGreater(len(j["iterations"]), 2)
+        self.assertAlmostEqual(sum(s["alpha_deg"] for s in j["iterations"]), j["alpha_deg"],
+                               places=9)
+
+    def test_paper_method_out_of_iterations_is_poor(self):
+        rc, out, _ = run("--method", "paper", "--max-iterations", "1", data("example_swing.csv"))
+        self.assertEqual(rc, 0)
+        j = json.loads(out)
+        self.assertEqual(j["quality"], "poor")
+        self.assertIn("not_converged", j["reasons"])
+        self.assertEqual(len(j["iterations"]), 1)
+
+
+class ExitStatus(unittest.TestCase):
+    def test_rejected_prints_json_and_exits_3(self):
+        rc, out, _ = run(data("partial_arc_60deg.csv"))
+        self.assertEqual(rc, 3)
+        j = json.loads(out)
+        self.assertEqual(list(j.keys()), KEYS)
+        self.assertEqual(j["quality"], "rejected")
+        self.assertIn("insufficient_coverage", j["reasons"])
+        self.assertIsNone(j["hard_iron"])
+        self.assertIsNone(j["deviation_deg"]["B"])
+        self.assertIsNone(j["accel_check_deg"])
+
+    def test_max_angle_rejects(self):
+        rc, out, _ = run("--max-angle", "0.5", data("example_swing.csv"))
+        self.assertEqual(rc, 3)
+        self.assertIn("angles_out_of_range", json.loads(out)["reasons"])
+
+    def test_usage_errors_exit_2(self):
+        self.assertEqual(run("--method", "magic", data("example_swing.csv"))[0], 2)
+        self.assertEqual(run()[0], 2)
+        self.assertEqual(run("--max-iterations", "zero", data("example_swing.csv"))[0], 2)
+
+    def test_missing_file_exits_2_with_the_reason(self):
+        rc, out, err = run(data("no_such_file.csv"))
+        self.assertEqual(rc, 2)
+        self.assertEqual(out, "")
+        self.assertIn("cannot open", err)
+        self.assertIn("No such file", err)
+
+
+class MalformedInput(unittest.TestCase):
+    def check(self, name, *needles):
+        rc, out, err = run(data(name))
+        self.assertEqual(rc, 2, err)
+        self.assertEqual(out, "")
+        for n in needles:
+            self.assertIn(n, err)
+
+    def test_wrong_field_count_names_line_and_column(self):
+        self.check("bad_field_count.csv", "line 4, column 3", "expected 3 fields", "found 2")
+
+    def test_non_number_names_line_and_column(self):
+        self.check("not_a_number.csv", "line 4, column 3", "'4x5.0'", "not a number")
+
+    def test_non_finite_names_line_and_column(self):
+        self.check("non_finite_value.csv", "line 3, column 1", "'inf'", "not finite")
+
+    def test_missing_required_column(self):
+        self.check("missing_column.csv", "line 1", "'mz'")
+
+    def test_first_invalid_row_fails_without_skip_invalid(self):
+        self.check("with_invalid_rows.csv", "line 20, column 3")
+
+    def test_skip_invalid_skips_and_counts(self):
+        rc, out, err = run("--skip-invalid", "-v", data("with_invalid_rows.csv"))
+        self.assertEqual(rc, 0, err)
+        j = json.loads(out)
+        self.assertEqual(j["skipped_rows"], 3)
+        self.assertEqual(j["samples"], 100)
+        for needle in ("line 20, column 3", "line 41, column 2", "line 62, column 3"):
+            self.assertIn(needle, err)
+
+    def test_all_rows_invalid_is_bad_input(self):
+        rc, out, err = run("--skip-invalid", "-", stdin="mx,my,mz\n1,2\nx,1,2\n")
+        self.assertEqual(rc, 2)
+        self.assertIn("no data rows", err)
+        self.assertIn("2 rows", err)
+
+
+class Plot(unittest.TestCase):
+    def test_plot_is_well_formed_svg_with_the_panels(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "out.svg")
+            rc, _, err = run("--plot", path, "--field-unit", "uT", data("example_swing.csv"))
+            self.assertEqual(rc, 0, err)
+            root = ET.parse(path).getroot()
+            self.assertTrue(root.tag.endswith("svg"))
+            text = " ".join(t.text or "" for t in root.iter() if t.tag.endswith("text"))
+            for needle in ("Z against X", "Z against Y", "Components before compensation",
+                           "Components after compensation", "Result", "good", "X (uT)",
+                           "time (s)"):
+                self.assertIn(needle, text)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=[sys.argv[0], "-v"])
