@@ -31,7 +31,7 @@ Eigen::Matrix3d r3(double t) noexcept {
 
 AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
   AttitudeDeg a;
-  a.pitch_deg = rad_to_deg(std::atan2(-c(0, 2), std::hypot(c(1, 2), c(2, 2))));
+  a.pitch_deg = rad_to_deg(std::atan2(-c(0, 2), std::sqrt(c(1, 2) * c(1, 2) + c(2, 2) * c(2, 2))));
   a.roll_deg = rad_to_deg(std::atan2(c(1, 2), c(2, 2)));
   a.heading_deg = wrap_360(rad_to_deg(std::atan2(c(0, 1), c(0, 0))));
   return a;
@@ -47,7 +47,8 @@ Eigen::Vector3d down_from_tilt(double pitch_rad, double roll_rad) noexcept {
 }
 
 TiltDeg tilt_from_down(const Eigen::Vector3d& d) noexcept {
-  return {rad_to_deg(std::atan2(-d.x(), std::hypot(d.y(), d.z()))),
+  // sqrt rather than hypot: d is a direction of order 1, no overflow to guard against.
+  return {rad_to_deg(std::atan2(-d.x(), std::sqrt(d.y() * d.y() + d.z() * d.z()))),
           rad_to_deg(std::atan2(d.y(), d.z()))};
 }
 
@@ -67,18 +68,29 @@ TiltDeg carrier_tilt_from_sensor(const Misalignment& m, const TiltDeg& sensor) n
 
 double tilt_compensated_heading_deg(const Eigen::Vector3d& m,
                                     const Eigen::Vector3d& down) noexcept {
+  return heading_from_unit_down_deg(m, down.normalized());
+}
+
+double heading_from_unit_down_deg(const Eigen::Vector3d& m, const Eigen::Vector3d& d) noexcept {
   // Horizontal field m_h = m - (m.d) d points to magnetic north, d x m to east; the body x axis
   // has north component m_h.x and east component (d x m).x (both scaled by |m_h|).
-  const Eigen::Vector3d d = down.normalized();
   const double east = d.y() * m.z() - d.z() * m.y();
   const double north = m.x() - m.dot(d) * d.x();
   return wrap_360(rad_to_deg(std::atan2(east, north)));
 }
 
 double wrap_360(double deg) noexcept {
-  double w = std::fmod(deg, 360.0);
-  if (w < 0.0) w += 360.0;
-  return w >= 360.0 ? 0.0 : w;
+  // Fast path for what atan2 and small sums give; fmod (slow) only for far-away values.
+  double w = deg;
+  if (w < 0.0 && w >= -360.0) {
+    w += 360.0;
+  } else if (w >= 360.0 && w < 720.0) {
+    w -= 360.0;
+  } else if (w < 0.0 || w >= 360.0) {
+    w = std::fmod(w, 360.0);
+    if (w < 0.0) w += 360.0;
+  }
+  return w >= 360.0 ? 0.0 : w;  // -1e-17 + 360 rounds to 360
 }
 
 double wrap_180(double deg) noexcept {

@@ -42,6 +42,9 @@ TiltDeg carrier_tilt_from_sensor(const Misalignment& m, const TiltDeg& sensor) n
 // rotated back to the local level frame, heading = atan2(-m_level.y, m_level.x)), degrees [0, 360).
 double tilt_compensated_heading_deg(const Eigen::Vector3d& field_body,
                                     const Eigen::Vector3d& down_body) noexcept;
+// The same for a down direction already of unit length (skips the normalisation).
+double heading_from_unit_down_deg(const Eigen::Vector3d& field_body,
+                                  const Eigen::Vector3d& down_unit_body) noexcept;
 
 // Wrap to [0, 360).
 double wrap_360(double deg) noexcept;

@@ -67,7 +67,8 @@ std::optional<CircleFit> fit_circle(std::span<const Eigen::Vector2d> points) noe
     if (!step.allFinite()) break;
     c += step.head<2>();
     r += step(2);
-    if (step.norm() < 1e-15) break;
+    // Coordinates are scaled to unit spread: 1e-12 is far below any noise the data can carry.
+    if (step.norm() < 1e-12) break;
   }
   if (!(r > 0.0) || !c.allFinite()) return std::nullopt;
 

@@ -20,8 +20,8 @@ Compensator::Compensator(const CommittedCalibration& cal) noexcept
   }
 }
 
-CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor,
-                                     const SensorTilt& tilt) const noexcept {
+CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor, const SensorTilt& tilt,
+                                     bool with_carrier_tilt) const noexcept {
   CarrierField out;
   Eigen::Vector3d b = body_from_sensor_ * field_sensor;
   if (iron_on_) b.head<2>() = iron_matrix_ * (b.head<2>() - iron_offset_);
@@ -31,16 +31,18 @@ CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor,
   Eigen::Vector3d down_body;
   if (tilt.accel_sensor) {
     down_body = body_from_sensor_ * -*tilt.accel_sensor;  // specific force points up
-    have_down = down_body.squaredNorm() > 0.0;
+    const double n2 = down_body.squaredNorm();
+    have_down = n2 > 0.0;
+    if (have_down) down_body /= std::sqrt(n2);
   } else if (tilt.pitch_sensor_deg && tilt.roll_sensor_deg) {
     down_body = body_from_sensor_ * down_from_tilt(deg_to_rad(*tilt.pitch_sensor_deg),
                                                    deg_to_rad(*tilt.roll_sensor_deg));
     have_down = true;
   }
   if (have_down) {
-    out.heading_magnetic_deg = tilt_compensated_heading_deg(b, down_body);
+    out.heading_magnetic_deg = heading_from_unit_down_deg(b, down_body);
     out.tilt_compensated = true;
-    out.carrier_tilt = tilt_from_down(down_body);
+    if (with_carrier_tilt) out.carrier_tilt = tilt_from_down(down_body);
   } else {
     out.heading_magnetic_deg = wrap_360(rad_to_deg(std::atan2(-b.y(), b.x())));
   }
@@ -48,7 +50,9 @@ CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor,
 }
 
 AttitudeDeg Compensator::carrier_attitude(const AttitudeDeg& sensor) const noexcept {
-  return carrier_attitude_from_sensor(misalignment_, sensor);
+  return attitude_from_body_from_nav(
+      body_from_sensor_ * body_from_nav(deg_to_rad(sensor.heading_deg),
+                                        deg_to_rad(sensor.pitch_deg), deg_to_rad(sensor.roll_deg)));
 }
 
 CarrierField compensate_field(const CommittedCalibration& cal, const Eigen::Vector3d& field_sensor,

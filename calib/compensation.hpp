@@ -42,8 +42,10 @@ class Compensator {
   explicit Compensator(const CommittedCalibration& cal) noexcept;
 
   // Accelerometer wins over pitch/roll when both are present; pitch/roll need both values.
-  CarrierField compensate(const Eigen::Vector3d& field_sensor,
-                          const SensorTilt& tilt = {}) const noexcept;
+  // with_carrier_tilt = false leaves carrier_tilt empty and saves its two atan2 (about 20 ns)
+  // when only the field and heading are wanted.
+  CarrierField compensate(const Eigen::Vector3d& field_sensor, const SensorTilt& tilt = {},
+                          bool with_carrier_tilt = true) const noexcept;
 
   // The attitude-input path: compass heading/pitch/roll to carrier heading/pitch/roll.
   AttitudeDeg carrier_attitude(const AttitudeDeg& sensor) const noexcept;

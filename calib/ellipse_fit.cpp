@@ -102,9 +102,9 @@ struct Foot {
   Eigen::Vector2d dt;  // d point / d t
 };
 
-Foot foot(const EllipseFit& e, double t) noexcept {
-  const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
-  const double ct = std::cos(t), st = std::sin(t);
+// The point at parameter t and its derivative; (c, s) = cos, sin of the axis angle and
+// (ct, st) = cos, sin of t, passed in so each is computed once per point.
+Foot foot(const EllipseFit& e, double c, double s, double ct, double st) noexcept {
   const double lx = e.semi_major * ct, ly = e.semi_minor * st;
   Foot f;
   f.point = e.centre + Eigen::Vector2d(c * lx - s * ly, s * lx + c * ly);
@@ -115,9 +115,11 @@ Foot foot(const EllipseFit& e, double t) noexcept {
 
 double cost_of(const EllipseFit& e, const std::vector<Eigen::Vector2d>& q,
                const std::vector<double>& t) noexcept {
+  const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
   double cost = 0.0;
-  for (std::size_t i = 0; i < q.size(); ++i)
-    cost += (q[i] - foot(e, t[i]).point).squaredNorm();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    cost += (q[i] - foot(e, c, s, std::cos(t[i]), std::sin(t[i])).point).squaredNorm();
+  }
   return cost;
 }
 
@@ -143,10 +145,14 @@ double refine(EllipseFit& e, const std::vector<Eigen::Vector2d>& q, int max_iter
   for (int it = 0; it < max_iterations && cost > 0.0; ++it) {
     Mat5 u = Mat5::Zero();
     Vec5 g = Vec5::Zero();
+    // The Schur terms sum_i w_i w_i^T / v_i and sum_i w_i r_i / v_i; damping scales every v_i
+    // by (1 + lambda), so they are computed once per iteration, not once per damping try.
+    Mat5 schur = Mat5::Zero();
+    Vec5 schur_g = Vec5::Zero();
     const double c = std::cos(e.angle_rad), s = std::sin(e.angle_rad);
     for (std::size_t i = 0; i < n; ++i) {
       const double ct = std::cos(t[i]), st = std::sin(t[i]);
-      const Foot f = foot(e, t[i]);
+      const Foot f = foot(e, c, s, ct, st);
       const Eigen::Vector2d r = q[i] - f.point;
       // d point / d (cx, cy, a, b, phi)
       Eigen::Matrix<double, 2, 5> jg;
@@ -156,29 +162,25 @@ double refine(EllipseFit& e, const std::vector<Eigen::Vector2d>& q, int max_iter
       u += jg.transpose() * jg;
       g += jg.transpose() * r;
       wi[i] = jg.transpose() * f.dt;
-      vi[i] = f.dt.squaredNorm();
+      vi[i] = f.dt.squaredNorm() + 1e-300;
       rt[i] = f.dt.dot(r);
+      schur += wi[i] * wi[i].transpose() / vi[i];
+      schur_g += wi[i] * (rt[i] / vi[i]);
     }
     bool accepted = false;
     for (int tries = 0; tries < 10 && !accepted; ++tries) {
-      Mat5 a = u;
-      Vec5 b = g;
+      Mat5 a = u - schur / (1.0 + lambda);
+      const Vec5 b = g - schur_g / (1.0 + lambda);
       const double floor = 1e-12 * u.trace() / 5.0;
       for (int k = 0; k < 5; ++k)
         a(k, k) += lambda * (u(k, k) + floor) + floor;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double v = vi[i] * (1.0 + lambda) + 1e-300;
-        a -= wi[i] * wi[i].transpose() / v;
-        b -= wi[i] * (rt[i] / v);
-      }
       const Vec5 dg = a.ldlt().solve(b);
       if (!dg.allFinite()) {
         lambda *= 10.0;
         continue;
       }
       for (std::size_t i = 0; i < n; ++i) {
-        const double v = vi[i] * (1.0 + lambda) + 1e-300;
-        t_new[i] = t[i] + (rt[i] - wi[i].dot(dg)) / v;
+        t_new[i] = t[i] + (rt[i] - wi[i].dot(dg)) / (vi[i] * (1.0 + lambda));
       }
       EllipseFit trial = e;
       trial.centre += dg.head<2>();
@@ -198,7 +200,8 @@ double refine(EllipseFit& e, const std::vector<Eigen::Vector2d>& q, int max_iter
         lambda = std::max(lambda / 10.0, 1e-12);
         accepted = true;
         ++e.iterations;
-        if (gain <= 1e-15 * (cost + 1e-300) || dg.norm() < 1e-14) return cost;
+        // Converged: the cost no longer moves, or the step is below rounding of unit-scale data.
+        if (gain <= 1e-12 * cost || dg.norm() < 1e-12) return cost;
       } else {
         lambda *= 10.0;
       }

@@ -38,13 +38,13 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
   r.method = opts.method;
 
   std::vector<Eigen::Vector3d> points;
-  std::vector<CalibrationSample> used;
+  std::vector<std::size_t> used;  // index into samples of each point
   points.reserve(samples.size());
   used.reserve(samples.size());
-  for (const auto& s : samples) {
-    if (s.field_sensor.allFinite()) {
-      points.push_back(s.field_sensor);
-      used.push_back(s);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (samples[i].field_sensor.allFinite()) {
+      points.push_back(samples[i].field_sensor);
+      used.push_back(i);
     }
   }
   Diagnostics diag;
@@ -95,7 +95,7 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
     refs.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
       xy.emplace_back((body_from_sensor * points[i]).head<2>());
-      refs.push_back(used[i].ref_heading_magnetic_deg);
+      refs.push_back(samples[used[i]].ref_heading_magnetic_deg);
     }
     r.in_plane_iron = fit_in_plane_iron(xy);
     if (r.in_plane_iron) {
@@ -103,7 +103,8 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
     }
   }
 
-  r.accel_check = accel_cross_check(used, r.misalignment);
+  // Tilt data of samples with a non-finite field are still valid gravity observations.
+  r.accel_check = accel_cross_check(samples, r.misalignment);
 
   diag.coverage_deg = r.coverage_deg;
   diag.radius = r.radius;

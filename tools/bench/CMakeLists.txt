@@ -1,0 +1,12 @@
+# Google Benchmark harnesses: built (with CGW_BUILD_BENCHMARKS, default ON), never run as tests.
+# docs/PERFORMANCE.md lists the figures and the commands that produced them. One self-contained
+# add_executable block per bench; add new ones below.
+if(NOT CGW_BUILD_BENCHMARKS)
+  return()
+endif()
+find_package(benchmark REQUIRED)
+
+# calib_bench: plane fit on 1k/10k/100k samples, full estimate, paper method, per-sample
+# compensation, attitude composition and the live coverage tracker.
+add_executable(calib_bench calib_bench.cpp)
+target_link_libraries(calib_bench PRIVATE cgw::calib benchmark::benchmark cgw::warnings)
