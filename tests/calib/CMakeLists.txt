@@ -12,3 +12,4 @@ cgw_add_script_test(calib_compass_calibrate_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compass_calibrate_cli_test.py
           $<TARGET_FILE:compass-calibrate> ${PROJECT_SOURCE_DIR}/tests/data/calib
   LABELS calib)
+cgw_add_unit_test(calib_method_comparison_test SOURCES method_comparison_test.cpp LIBS cgw::calib)

@@ -39,3 +39,35 @@ TEST(Misalignment, CompensationIsTheExactInverse) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Misalignment, SmallAngleFormIsTheFirstOrderInverse) {
+  // At the paper's +-20 arc-minutes the small-angle Eq. 2 agrees with M^T to second order ...
+  const Misalignment small{20.0 / 60.0 * kDeg, -20.0 / 60.0 * kDeg};
+  const Eigen::Vector3d s(25.0, -10.0, 40.0);
+  const double field = s.norm();
+  EXPECT_LT((cgw::calib::to_body_frame_small_angle(small, s) - cgw::calib::to_body_frame(small, s))
+                .norm(),
+            1e-4 * field);  // angle^2 = 3.4e-5; no compensation at all would be 6e-3
+  // ... and at 5/10 degrees it is visibly wrong (conventions.md).
+  const Misalignment big{5.0 * kDeg, 10.0 * kDeg};
+  EXPECT_GT(
+      (cgw::calib::to_body_frame_small_angle(big, s) - cgw::calib::to_body_frame(big, s)).norm(),
+      1e-2 * field);
+}
+
+TEST(Misalignment, BodyZRoundTripsThroughTheAngles) {
+  for (double a : {-20.0, -3.0, 0.0, 7.5, 20.0}) {
+    for (double b : {-20.0, -0.1, 0.0, 12.0, 20.0}) {
+      const Misalignment m{a * kDeg, b * kDeg};
+      const Eigen::Vector3d n = cgw::calib::body_z_in_sensor(m);
+      EXPECT_NEAR(n.norm(), 1.0, 1e-15);
+      const Misalignment back = cgw::calib::misalignment_from_body_z(3.0 * n);  // any length
+      EXPECT_NEAR(back.alpha_rad, m.alpha_rad, 1e-15);
+      EXPECT_NEAR(back.beta_rad, m.beta_rad, 1e-15);
+    }
+  }
+}
+
+}  // namespace
