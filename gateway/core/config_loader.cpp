@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <memory>
@@ -481,7 +482,12 @@ const KeySpec* find_spec(std::string_view key) {
   return nullptr;
 }
 
-void apply_file(const std::string& file, GatewayConfig& cfg, std::vector<std::string>& errors) {
+// Where each key's value came from ("FILE:line:col" or "--flag"), for messages about
+// combinations of keys; a key absent here has its default.
+using Origins = std::map<std::string, std::string>;
+
+void apply_file(const std::string& file, GatewayConfig& cfg, Origins& origins,
+                std::vector<std::string>& errors) {
   toml::table root;
   try {
     root = toml::parse_file(file);
@@ -514,23 +520,41 @@ void apply_file(const std::string& file, GatewayConfig& cfg, std::vector<std::st
       }
       if (auto why = spec->set(cfg, *value)) {
         errors.push_back(where + ": " + key + " = " + node_text(node) + ": " + *why);
+      } else {
+        origins[key] = where;
       }
     }
   }
 }
 
+// "key = value (from FILE:line:col)" for the keys of a combined check.
+std::string describe(const GatewayConfig& cfg, const Origins& origins,
+                     std::initializer_list<const char*> keys) {
+  std::string out;
+  for (const char* key : keys) {
+    const KeySpec* spec = find_spec(key);
+    if (!out.empty()) out += ", ";
+    std::string shown = spec->show(cfg);
+    if (shown.empty()) shown = "unset";
+    const auto o = origins.find(key);
+    out += std::string(key) + " = " + shown + " (" +
+           (o == origins.end() ? std::string("default") : "from " + o->second) + ")";
+  }
+  return out;
+}
+
 // Checks that involve several keys, after every source has been applied.
-void check_combined(const GatewayConfig& cfg, std::vector<std::string>& errors) {
+void check_combined(const GatewayConfig& cfg, const Origins& origins,
+                    std::vector<std::string>& errors) {
   if (auto why = can::validate(id_scheme(cfg.can))) {
-    errors.push_back(
-        "can.base_id / can.node_id / can.extended_ids (--can-base-id, --node-id, "
-        "--extended-ids): " +
-        *why);
+    errors.push_back(describe(cfg, origins, {"can.base_id", "can.node_id", "can.extended_ids"}) +
+                     ": " + *why);
   }
   if (cfg.rates.calibration_status_idle_hz > cfg.rates.calibration_status_active_hz) {
     errors.push_back(
-        "rates.calibration_status_idle_hz (--status-rate-idle): faster than "
-        "rates.calibration_status_active_hz (--status-rate-active)");
+        describe(cfg, origins,
+                 {"rates.calibration_status_idle_hz", "rates.calibration_status_active_hz"}) +
+        ": the idle rate must not exceed the active rate");
   }
 }
 
@@ -544,9 +568,12 @@ std::string join_lines(const std::vector<std::string>& lines) {
 }
 
 std::string group_of(const std::string& key) {
-  std::string g = key.substr(0, key.find('.'));
-  if (!g.empty()) g[0] = static_cast<char>(g[0] - 'a' + 'A');
-  return g + " ([" + key.substr(0, key.find('.')) + "] in the file)";
+  const std::string section = key.substr(0, key.find('.'));
+  static const std::map<std::string, std::string> titles{
+      {"serial", "Serial"},           {"can", "CAN"}, {"rates", "Rates"}, {"output", "Output"},
+      {"calibration", "Calibration"}, {"log", "Log"}};
+  const auto t = titles.find(section);
+  return (t == titles.end() ? section : t->second) + " ([" + section + "] in the file)";
 }
 
 }  // namespace
@@ -600,7 +627,8 @@ ConfigOutcome load_config(CLI::App& app, int argc, const char* const* argv) {
 
   GatewayConfig cfg = defaults;
   std::vector<std::string> errors;
-  if (!config_file.empty()) apply_file(config_file, cfg, errors);
+  Origins origins;
+  if (!config_file.empty()) apply_file(config_file, cfg, origins, errors);
 
   for (std::size_t i = 0; i < slots.size(); ++i) {
     if (options[i]->count() == 0) continue;
@@ -612,9 +640,13 @@ ConfigOutcome load_config(CLI::App& app, int argc, const char* const* argv) {
       errors.push_back(where + ": expected " + std::string(kind_noun(spec.kind)));
       continue;
     }
-    if (auto why = spec.set(cfg, *value)) errors.push_back(where + ": " + *why);
+    if (auto why = spec.set(cfg, *value)) {
+      errors.push_back(where + ": " + *why);
+    } else {
+      origins[spec.key] = spec.flag;
+    }
   }
-  check_combined(cfg, errors);
+  check_combined(cfg, origins, errors);
   if (!errors.empty()) return ConfigError{join_lines(errors)};
   return cfg;
 }

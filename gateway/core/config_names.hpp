@@ -18,6 +18,7 @@ namespace cgw::gateway {
 template <class E>
 struct EnumNames;
 
+// Same names as serial::protocol_name(); a unit test keeps the two equal.
 template <>
 struct EnumNames<SerialProtocol> {
   static constexpr std::array names{

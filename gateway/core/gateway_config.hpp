@@ -17,14 +17,16 @@
 #include "can/id_scheme.hpp"
 #include "can/message_catalog.hpp"
 #include "can/protocol_enums.hpp"
+#include "gateway/serial/hmr3300_parser.hpp"
+#include "gateway/serial/protocol.hpp"
 
 namespace cgw::gateway {
 
-// The serial protocols, with the simulator's names (compass-sim --protocol).
-enum class SerialProtocol : std::uint8_t { hmr3300, hmr3000, os5000, nmea };
-
-// The order of the two tilt fields in an HMR3300 *H line (sources disagree).
-enum class PitchRollOrder : std::uint8_t { pitch_roll, roll_pitch };
+// The serial protocols, with the simulator's names (compass-sim --protocol), and the order of
+// the two tilt fields in an HMR3300 *H line: the serial input's own types, so the settings go
+// to the reader's ParserConfig unchanged.
+using SerialProtocol = serial::Protocol;
+using PitchRollOrder = serial::TiltOrder;
 
 // How the misalignment is removed: the exact inverse M^T (default) or the seed paper's
 // small-angle form (valid only for about +-20 arc-minutes; docs/conventions.md).
@@ -41,8 +43,8 @@ struct SerialSettings {
   int baud = 19200;
   SerialProtocol protocol = SerialProtocol::hmr3300;
   PitchRollOrder pitch_roll_order = PitchRollOrder::pitch_roll;
-  // Microtesla per unit the device sends (HMR3300 *M counts, XDR values, OS5000 values); unset:
-  // the protocol parser's documented default.
+  // Microtesla per unit the device sends (HMR3300 *M counts, XDR/CCD values, OS5000 values);
+  // unset: the parser's documented default (serial::Hmr3300Options, NmeaOptions, Os5000Options).
   std::optional<double> magnetometer_scale_uT;
   std::chrono::milliseconds no_data_timeout{1000};
   bool accept_missing_checksum = false;  // NMEA sentences without *hh
