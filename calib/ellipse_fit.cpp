@@ -28,6 +28,28 @@ Normalisation normalisation(std::span<const Eigen::Vector2d> points) noexcept {
   return n;
 }
 
+struct NormalisedPoints {
+  Normalisation nz;
+  std::vector<Eigen::Vector2d> q;  // (p - mean) / scale
+};
+
+// nullopt for fewer than 5 points (an ellipse has five parameters) or no spread.
+std::optional<NormalisedPoints> normalise(std::span<const Eigen::Vector2d> points) {
+  if (points.size() < 5) return std::nullopt;
+  NormalisedPoints n{normalisation(points), {}};
+  if (!(n.nz.scale > 0.0)) return std::nullopt;
+  n.q.reserve(points.size());
+  for (const auto& p : points)
+    n.q.emplace_back((p - n.nz.mean) / n.nz.scale);
+  return n;
+}
+
+void denormalise(EllipseFit& e, const Normalisation& nz) noexcept {
+  e.centre = nz.mean + nz.scale * e.centre;
+  e.semi_major *= nz.scale;
+  e.semi_minor *= nz.scale;
+}
+
 // Keep a >= b and the angle in (-pi/2, pi/2].
 void canonicalise(EllipseFit& e) noexcept {
   constexpr double kPi = std::numbers::pi;
@@ -214,21 +236,14 @@ double refine(EllipseFit& e, const std::vector<Eigen::Vector2d>& q, int max_iter
 }  // namespace
 
 std::optional<EllipseFit> fit_ellipse_algebraic(std::span<const Eigen::Vector2d> points) {
-  if (points.size() < 5) return std::nullopt;
-  const Normalisation nz = normalisation(points);
-  if (!(nz.scale > 0.0)) return std::nullopt;
-  std::vector<Eigen::Vector2d> q;
-  q.reserve(points.size());
-  for (const auto& p : points)
-    q.emplace_back((p - nz.mean) / nz.scale);
-  auto e = algebraic_normalised(q);
+  const auto n = normalise(points);
+  if (!n) return std::nullopt;
+  auto e = algebraic_normalised(n->q);
   if (!e) return std::nullopt;
-  e->centre = nz.mean + nz.scale * e->centre;
-  e->semi_major *= nz.scale;
-  e->semi_minor *= nz.scale;
+  denormalise(*e, n->nz);
   double s = 0.0;
+  const double c = std::cos(e->angle_rad), sn = std::sin(e->angle_rad);
   for (const auto& p : points) {
-    const double c = std::cos(e->angle_rad), sn = std::sin(e->angle_rad);
     const Eigen::Vector2d d = p - e->centre;
     const double lx = (c * d.x() + sn * d.y()) / e->semi_major;
     const double ly = (-sn * d.x() + c * d.y()) / e->semi_minor;
@@ -241,21 +256,14 @@ std::optional<EllipseFit> fit_ellipse_algebraic(std::span<const Eigen::Vector2d>
 }
 
 std::optional<EllipseFit> fit_ellipse(std::span<const Eigen::Vector2d> points, int max_iterations) {
-  if (points.size() < 5) return std::nullopt;
-  const Normalisation nz = normalisation(points);
-  if (!(nz.scale > 0.0)) return std::nullopt;
-  std::vector<Eigen::Vector2d> q;
-  q.reserve(points.size());
-  for (const auto& p : points)
-    q.emplace_back((p - nz.mean) / nz.scale);
-  auto e = algebraic_normalised(q);
+  const auto n = normalise(points);
+  if (!n) return std::nullopt;
+  auto e = algebraic_normalised(n->q);
   if (!e) return std::nullopt;
-  const double cost = refine(*e, q, max_iterations);
+  const double cost = refine(*e, n->q, max_iterations);
   canonicalise(*e);
-  e->residual_rms = nz.scale * std::sqrt(cost / static_cast<double>(q.size()));
-  e->centre = nz.mean + nz.scale * e->centre;
-  e->semi_major *= nz.scale;
-  e->semi_minor *= nz.scale;
+  denormalise(*e, n->nz);
+  e->residual_rms = n->nz.scale * std::sqrt(cost / static_cast<double>(n->q.size()));
   return e;
 }
 

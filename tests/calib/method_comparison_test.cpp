@@ -28,14 +28,7 @@ double error_deg(const Misalignment& got, const Misalignment& want) {
 }
 
 std::vector<Case> cases() {
-  const auto base = [] {
-    test::SwingSpec s;
-    s.mounting = {deg_to_rad(5.0), deg_to_rad(10.0)};
-    s.radius = 30.0;
-    s.axial = 40.0;
-    s.samples = 360;
-    return s;
-  };
+  const auto base = [] { return test::paper_simulation_spec(); };
   std::vector<Case> out;
   out.push_back({"paper's simulation: full uniform circle, 5/10 deg", base()});
   {

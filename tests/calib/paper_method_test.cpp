@@ -14,11 +14,7 @@ namespace cgw::calib {
 namespace {
 
 std::vector<Eigen::Vector3d> paper_simulation(double span_deg = 360.0) {
-  test::SwingSpec s;
-  s.mounting = {deg_to_rad(5.0), deg_to_rad(10.0)};
-  s.radius = 30.0;
-  s.axial = 40.0;
-  s.samples = 360;
+  test::SwingSpec s = test::paper_simulation_spec();
   s.span_deg = span_deg;
   return test::fields_of(test::simulate_swing(s));
 }
@@ -72,11 +68,7 @@ TEST(PaperMethod, IteratesToTheTruthOnAFullUniformCircle) {
 // 2 iterations) and from 0 to 1.8 deg (90 deg, 20 iterations). The test pins that range;
 // docs/calibration.md tabulates it next to the plane fit's error on the same data.
 double paper_error_deg(double start_deg, double span_deg, int iterations) {
-  test::SwingSpec s;
-  s.mounting = {deg_to_rad(5.0), deg_to_rad(10.0)};
-  s.radius = 30.0;
-  s.axial = 40.0;
-  s.samples = 360;
+  test::SwingSpec s = test::paper_simulation_spec();
   s.start_deg = start_deg;
   s.span_deg = span_deg;
   const PaperFit f = fit_paper(test::fields_of(test::simulate_swing(s)), iterations, 0.0);

@@ -39,6 +39,17 @@ struct SwingSpec {
   unsigned seed = 1;
 };
 
+// The seed paper's simulation (its section 1.4): alpha 5, beta 10 deg, a full uniform circle
+// (H 30, V 40, 360 samples; the paper's figures do not depend on these).
+inline SwingSpec paper_simulation_spec() {
+  SwingSpec s;
+  s.mounting = {deg_to_rad(5.0), deg_to_rad(10.0)};
+  s.radius = 30.0;
+  s.axial = 40.0;
+  s.samples = 360;
+  return s;
+}
+
 inline double heading_at(const SwingSpec& s, std::size_t i) {
   const double n = static_cast<double>(s.samples);
   const bool full = s.closed && s.span_deg >= 360.0;
