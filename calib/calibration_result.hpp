@@ -40,7 +40,7 @@ struct CalibrationResult {
   double radius = 0.0;           // in-plane radius R of the fitted circle (input units)
   double plane_offset = 0.0;     // n . m on the plane: vertical field + hard iron along n
   double residual_rms = 0.0;     // out-of-plane residual RMS (input units)
-  double noise_sigma = 0.0;      // sample-to-sample noise along the normal (input units)
+  double noise_sigma = 0.0;      // noise along the normal: sample-to-sample or quantisation floor
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // body z in the sensor frame, unit
   Eigen::Vector3d circle_centre_sensor = Eigen::Vector3d::Zero();  // centre of the swing circle
 

@@ -1,5 +1,6 @@
 #include "calib/estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -114,7 +115,7 @@ CalibrationResult estimate(std::span<const CalibrationSample> samples,
   out_of_plane.reserve(points.size());
   for (const auto& p : points)
     out_of_plane.push_back(plane.normal.dot(p - plane.centroid));
-  diag.noise_sigma = sequential_noise_sigma(out_of_plane);
+  diag.noise_sigma = std::max(sequential_noise_sigma(out_of_plane), quantisation_sigma(points));
   r.noise_sigma = diag.noise_sigma;
   diag.misalignment = r.misalignment;
   diag.converged = converged;

@@ -19,4 +19,17 @@ double sequential_noise_sigma(std::span<const double> series) {
   return *mid / (0.674489750196082 * std::sqrt(6.0));
 }
 
+double quantisation_sigma(std::span<const Eigen::Vector3d> points) {
+  double lsb = 0.0;
+  for (int axis = 0; axis < 3; ++axis) {
+    double smallest = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const double step = std::abs(points[i](axis) - points[i - 1](axis));
+      if (step > 0.0 && (smallest == 0.0 || step < smallest)) smallest = step;
+    }
+    lsb = std::max(lsb, smallest);
+  }
+  return lsb / std::sqrt(12.0);
+}
+
 }  // namespace cgw::calib

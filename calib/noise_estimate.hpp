@@ -7,9 +7,19 @@
 
 #include <span>
 
+#include <Eigen/Core>
+
 namespace cgw::calib {
 
 // 0 for fewer than 3 values.
 double sequential_noise_sigma(std::span<const double> series);
+
+// The noise that quantisation alone implies, LSB / sqrt(12), with the LSB estimated as the
+// smallest non-zero step between consecutive samples on any axis (the largest such step over
+// the three axes). On quantised data whose noise is below one LSB the sequential estimate sees
+// mostly zeros while the quantisation error itself, slowly varying as the carrier turns, shows
+// as an out-of-plane residual; this is the floor that keeps not_planar from mistaking it for
+// non-planar motion. Negligible for unquantised or finely printed data.
+double quantisation_sigma(std::span<const Eigen::Vector3d> points);
 
 }  // namespace cgw::calib

@@ -168,6 +168,25 @@ TEST(EstimateReasons, PlainNoiseIsNotFlaggedNotPlanar) {
   EXPECT_EQ(r.quality, Quality::good);
 }
 
+TEST(EstimateReasons, QuantisedDataIsNotFlaggedNotPlanar) {
+  // A coarse sensor (LSB 0.3 with R 20) turning slowly, noise below one LSB: the quantisation
+  // error varies slowly and leaves the plane smoothly; it must not read as non-planar motion.
+  test::SwingSpec s;
+  s.mounting = {deg_to_rad(1.0), deg_to_rad(-2.0)};
+  s.radius = 20.0;
+  s.axial = 45.0;
+  s.noise = 0.02;
+  s.samples = 3600;
+  auto samples = test::simulate_swing(s);
+  for (auto& x : samples)
+    x.field_sensor = (x.field_sensor / 0.3).array().round() * 0.3;
+  const CalibrationResult r = estimate(samples);
+  EXPECT_FALSE(r.has(Reason::not_planar));
+  EXPECT_EQ(r.quality, Quality::good);
+  EXPECT_NEAR(r.noise_sigma, 0.3 / std::sqrt(12.0), 0.01);
+  EXPECT_NEAR(rad_to_deg(r.misalignment.alpha_rad), 1.0, 0.1);
+}
+
 TEST(EstimateReasons, AnglesOutOfRange) {
   test::SwingSpec s = good_swing();
   s.mounting = {deg_to_rad(25.0), deg_to_rad(3.0)};
