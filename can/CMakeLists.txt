@@ -1,7 +1,20 @@
 # cgw_can: SocketCAN on Boost.Asio and the gateway's CAN frame codecs. Depends on Boost.Asio only
 # (plus the kernel's CAN headers); the calibration math never sees a socket.
+#   message catalog -> generic codec -> typed messages; catalog -> DBC text
+#   transport: pure policy (tx queue, bus state, transport core) + thin Asio layer
 add_library(cgw_can STATIC
+  bus_state_tracker.cpp
+  candump_format.cpp
+  dbc_writer.cpp
+  error_frame.cpp
+  id_scheme.cpp
+  messages.cpp
+  number_text.cpp
   raw_protocol.cpp
+  signal_codec.cpp
+  socket_can_transport.cpp
+  transport_core.cpp
+  tx_queue.cpp
 )
 add_library(cgw::can ALIAS cgw_can)
 target_include_directories(cgw_can PUBLIC ${PROJECT_SOURCE_DIR})

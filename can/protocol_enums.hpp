@@ -60,10 +60,24 @@ enum class Reason : std::uint8_t {
   field_nearly_parallel_to_axis = 3,
   not_planar = 4,
   angles_out_of_range = 5,
-  timeout = 6,             // the session timed out before enough coverage
-  sensor_lost = 7,         // the sensor disconnected during collection
+  timeout = 6,               // the session timed out before enough coverage
+  sensor_lost = 7,           // the sensor disconnected during collection
   attitude_only_sensor = 8,  // sensor sends attitude only and may not be switched to field mode
-  storage_failed = 9,      // the durable write of a commit failed
+  storage_failed = 9,        // the durable write of a commit failed
+};
+
+// CompassHeading.HeadingReference: which north the Heading signal is measured from.
+enum class HeadingReference : std::uint8_t {
+  magnetic = 0,
+  true_north = 1,  // magnetic heading corrected by the configured declination
+};
+
+// GatewayHealth.CalibrationFile: what the gateway found in its calibration file at start-up.
+enum class CalibrationFileState : std::uint8_t {
+  ok = 0,
+  missing = 1,       // no file: running uncompensated
+  other_sensor = 2,  // made with another sensor/protocol: ignored, running uncompensated
+  corrupt = 3,       // unreadable or bad checksum: ignored, running uncompensated
 };
 
 // GatewayHealth.BusState

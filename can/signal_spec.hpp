@@ -1,0 +1,58 @@
+// The description of one message and its signals, as the message catalog (can/message_catalog.hpp)
+// holds them: everything the codec and the DBC writer need, so both are generated from one place.
+// Layout rules of the native protocol: classic CAN, 8-byte frames, little-endian (Intel, DBC @1)
+// signals whose start bit is the least significant bit; unused bits are sent as 1s.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "can/id_scheme.hpp"
+
+namespace cgw::can {
+
+// What the encoder does with a physical value outside [minimum, maximum].
+enum class OutOfRange : std::uint8_t {
+  not_available,  // send the not-available raw value: a measurement we cannot represent
+  saturate,       // send the nearest limit: counts and uncertainties ("at least this much")
+  wrap,           // reduce modulo the range: angles in [0, 360), rolling counters
+};
+
+// Maps a raw value to its VAL_ name, "" for raw values without one.
+using ValueNameFn = std::string_view (*)(std::int64_t raw) noexcept;
+
+struct SignalSpec {
+  std::string_view name{};
+  std::uint8_t start_bit = 0;  // LSB position, Intel numbering (bit 0 = LSB of byte 0)
+  std::uint8_t length = 0;     // bits, 1..32
+  bool is_signed = false;      // two's complement
+  double scale = 1.0;          // physical = offset + raw * scale
+  double offset = 0.0;
+  double minimum = 0.0;  // physical limits of VALID values (the not-available raw is outside)
+  double maximum = 0.0;
+  std::string_view unit{};
+  std::int64_t not_available_raw = 0;
+  OutOfRange out_of_range = OutOfRange::not_available;
+  ValueNameFn value_name = nullptr;  // enumerations only
+  std::string_view comment{};        // what it means; the writer appends range and NA rules
+};
+
+enum class Sender : std::uint8_t { gateway, service_tool };
+
+struct MessageSpec {
+  MessageKind kind{};
+  std::string_view name{};
+  std::uint8_t dlc = 8;
+  Sender sender = Sender::gateway;
+  std::uint32_t cycle_time_ms = 0;       // GenMsgCycleTime; 0 = sent on events only
+  std::uint32_t fast_cycle_time_ms = 0;  // GenMsgCycleTimeFast; 0 = none
+  std::string_view comment{};
+  std::span<const SignalSpec> signals{};
+};
+
+// The largest signal count of any message (fixed-size arrays in the generic codec).
+inline constexpr std::size_t kMaxSignalsPerMessage = 12;
+
+}  // namespace cgw::can

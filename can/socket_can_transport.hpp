@@ -1,0 +1,70 @@
+// The gateway's CAN transport: one CAN_RAW socket (classic CAN; CAN FD is out of scope, see
+// docs/can-protocol.md) on a Boost.Asio executor. Receives the frames passing the kernel filters
+// with their kernel timestamps, watches error frames and the link, and sends through the bounded
+// queue with the retry/down/reopen policy of can/transport_core.hpp; the Asio handlers here only
+// perform the I/O that policy asks for.
+//
+// Threading: every member function must be called on the executor's thread (or with the
+// executor's strand held); handlers run there too. Destroying the transport cancels everything;
+// handlers still queued in the io_context then find a stopped transport and do nothing.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <boost/asio/any_io_executor.hpp>
+
+#include <linux/can.h>
+
+#include "can/protocol_enums.hpp"
+#include "can/received_frame.hpp"
+#include "can/socket_options.hpp"
+#include "can/transport_core.hpp"
+#include "can/tx_queue.hpp"
+
+namespace cgw::can {
+
+struct TransportConfig {
+  std::string interface {};           // e.g. "can0", "vcan0"
+  std::vector<can_filter> filters{};  // data frames to receive; empty = none
+  can_err_mask_t error_mask = kDefaultErrorMask;
+  bool loopback = true;      // other local sockets (candump) see our frames
+  bool receive_own = false;  // this socket receives its own frames
+  std::size_t tx_capacity = 32;
+  TransportTimings timings{};
+};
+
+class SocketCanTransport {
+ public:
+  using FrameHandler = std::function<void(const ReceivedFrame&)>;
+  using BusStateHandler = std::function<void(BusState)>;
+
+  SocketCanTransport(boost::asio::any_io_executor ex, TransportConfig config, FrameHandler on_frame,
+                     BusStateHandler on_bus_state = {});
+  ~SocketCanTransport();
+  SocketCanTransport(const SocketCanTransport&) = delete;
+  SocketCanTransport& operator=(const SocketCanTransport&) = delete;
+
+  // Opens and binds the socket and starts receiving. Throws std::system_error (with the errno
+  // text) when that fails: no CAN support in the kernel, no such interface, a bad option — all
+  // start-up misconfiguration. Later failures are states and counters, never exceptions.
+  void start();
+  void stop() noexcept;
+
+  // Queue a frame and send what can be sent now.
+  PushResult send(const can_frame& f, TxClass cls) noexcept;
+
+  BusState bus_state() const noexcept;
+  LinkState link() const noexcept;
+  TransportCounters counters() const noexcept;
+  std::size_t queued() const noexcept;
+
+ private:
+  class Impl;
+  std::shared_ptr<Impl> impl_;
+};
+
+}  // namespace cgw::can

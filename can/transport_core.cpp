@@ -1,0 +1,179 @@
+#include "can/transport_core.hpp"
+
+#include <algorithm>
+#include <cerrno>
+
+#include "can/error_frame.hpp"
+
+namespace cgw::can {
+
+SendErrorClass classify_send_error(std::error_code ec) noexcept {
+  if (ec == std::errc::no_buffer_space) return SendErrorClass::retry_later;
+  if (ec == std::errc::resource_unavailable_try_again || ec == std::errc::operation_would_block) {
+    return SendErrorClass::wait_writable;
+  }
+  if (ec == std::errc::network_down) return SendErrorClass::link_down;
+  // ENODEV: the interface was unregistered; ENXIO: our socket lost its binding (same cause).
+  if (ec == std::errc::no_such_device || ec == std::errc::no_such_device_or_address) {
+    return SendErrorClass::device_gone;
+  }
+  return SendErrorClass::fatal;
+}
+
+TransportCore::TransportCore(std::size_t tx_capacity, TransportTimings timings)
+    : timings_(timings), queue_(tx_capacity), enobufs_delay_(timings.enobufs_retry_initial) {}
+
+PushResult TransportCore::push(const can_frame& f, TxClass cls) noexcept {
+  return queue_.push(f, cls);
+}
+
+TransportCounters TransportCore::counters() const noexcept {
+  TransportCounters c = counters_;
+  c.queue = queue_.counters();
+  return c;
+}
+
+std::chrono::milliseconds TransportCore::reopen_delay() const noexcept {
+  std::chrono::milliseconds d = timings_.reopen_initial;
+  for (unsigned i = 0; i < reopen_failures_ && d < timings_.reopen_max; ++i)
+    d *= 2;
+  return std::min(d, timings_.reopen_max);
+}
+
+void TransportCore::enter_down(TransportClock::time_point now) noexcept {
+  if (tracker_.link() == LinkState::up) ++counters_.link_down_events;
+  if (tracker_.link() != LinkState::gone) tracker_.on_link(LinkState::down);
+  next_probe_ = now + timings_.link_probe_interval;
+  retry_at_.reset();
+  waiting_writable_ = false;
+}
+
+void TransportCore::enter_gone(TransportClock::time_point now) noexcept {
+  if (tracker_.link() != LinkState::gone) {
+    ++counters_.device_gone_events;
+    reopen_failures_ = 0;
+    next_reopen_ = now + reopen_delay();
+  }
+  tracker_.on_link(LinkState::gone);
+  retry_at_.reset();
+  waiting_writable_ = false;
+}
+
+Wakeup TransportCore::service(CanPort& port, TransportClock::time_point now) noexcept {
+  bool came_up = false;
+  if (tracker_.link() == LinkState::gone) {
+    if (now < next_reopen_) return {Wakeup::Kind::at_time, next_reopen_};
+    ++counters_.reopen_attempts;
+    if (port.reopen()) {
+      ++reopen_failures_;
+      next_reopen_ = now + reopen_delay();
+      return {Wakeup::Kind::at_time, next_reopen_};
+    }
+    ++counters_.reopens;
+    reopen_failures_ = 0;
+    rx_overflow_total_ = 0;  // a new socket counts its drops from zero
+    // A fresh socket on an interface that exists: its link decides what comes next.
+    tracker_.on_link(LinkState::down);
+    next_probe_ = now;
+  }
+  if (tracker_.link() == LinkState::down) {
+    if (now < next_probe_) return {Wakeup::Kind::at_time, next_probe_};
+    const LinkState l = port.probe_link();
+    if (l == LinkState::gone) {
+      enter_gone(now);
+      return {Wakeup::Kind::at_time, next_reopen_};
+    }
+    if (l == LinkState::down) {
+      next_probe_ = now + timings_.link_probe_interval;
+      return {Wakeup::Kind::at_time, next_probe_};
+    }
+    tracker_.on_link(LinkState::up);
+    came_up = true;
+  }
+  if (waiting_writable_) return {Wakeup::Kind::when_writable, {}};
+  if (retry_at_ && now < *retry_at_) return {Wakeup::Kind::at_time, *retry_at_};
+  retry_at_.reset();
+  return pump(port, now, came_up);
+}
+
+Wakeup TransportCore::pump(CanPort& port, TransportClock::time_point now,
+                           bool link_just_came_up) noexcept {
+  bool stale_error_consumed = false;
+  while (!queue_.empty()) {
+    const TxQueue::Entry& e = queue_.front();
+    const std::error_code ec = port.write(e.frame);
+    if (!ec) {
+      ++counters_.sent;
+      tracker_.on_frame_transferred();
+      enobufs_delay_ = timings_.enobufs_retry_initial;
+      queue_.pop_front();
+      continue;
+    }
+    switch (classify_send_error(ec)) {
+      case SendErrorClass::retry_later:
+        ++counters_.enobufs;
+        retry_at_ = now + enobufs_delay_;
+        enobufs_delay_ = std::min(enobufs_delay_ * 2, timings_.enobufs_retry_max);
+        return {Wakeup::Kind::at_time, *retry_at_};
+      case SendErrorClass::wait_writable:
+        ++counters_.would_block;
+        waiting_writable_ = true;
+        return {Wakeup::Kind::when_writable, {}};
+      case SendErrorClass::link_down:
+        // The socket reports a link-down once (its pending error) even when the link is already
+        // back; right after a probe saw it up, that report is stale: try again at once.
+        if (link_just_came_up && !stale_error_consumed) {
+          stale_error_consumed = true;
+          continue;
+        }
+        enter_down(now);
+        return {Wakeup::Kind::at_time, next_probe_};
+      case SendErrorClass::device_gone:
+        enter_gone(now);
+        return {Wakeup::Kind::at_time, next_reopen_};
+      case SendErrorClass::fatal:
+        ++counters_.send_errors;
+        if (e.cls == TxClass::must_deliver) ++counters_.must_deliver_failed;
+        queue_.pop_front();
+        continue;
+    }
+  }
+  return {};
+}
+
+void TransportCore::on_frame_received() noexcept {
+  ++counters_.frames_received;
+  tracker_.on_frame_transferred();
+}
+
+void TransportCore::on_error_frame(const can_frame& f) noexcept {
+  if (const auto info = classify_error_frame(f)) {
+    ++counters_.error_frames;
+    tracker_.on_error_frame(*info);
+  }
+}
+
+void TransportCore::on_receive_error(std::error_code ec, TransportClock::time_point now) noexcept {
+  switch (classify_send_error(ec)) {
+    case SendErrorClass::link_down:
+      if (tracker_.link() == LinkState::up) enter_down(now);
+      return;
+    case SendErrorClass::device_gone:
+      enter_gone(now);
+      return;
+    case SendErrorClass::retry_later:
+    case SendErrorClass::wait_writable:
+    case SendErrorClass::fatal:
+      ++counters_.receive_errors;
+      return;
+  }
+}
+
+void TransportCore::on_rx_queue_overflow(std::uint32_t dropped_total) noexcept {
+  // The kernel reports a running total (it wraps at 2^32); count what is new.
+  counters_.rx_queue_overflow_drops +=
+      static_cast<std::uint32_t>(dropped_total - rx_overflow_total_);
+  rx_overflow_total_ = dropped_total;
+}
+
+}  // namespace cgw::can
