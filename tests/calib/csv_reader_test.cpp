@@ -53,6 +53,7 @@ TEST(CsvReader, ErrorsNameLineAndColumn) {
            Case{"mx,my,mz\nnan,2,3\n", 2, 1, "not finite"},
            Case{"mx,my,mz\n1,-inf,3\n", 2, 2, "not finite"},
            Case{"mx,my,mz\n1,0x10,3\n", 2, 2, "not a number"},
+           Case{"mx,my,mz\n1,2,1e400\n", 2, 3, "out of the range"},
            Case{"mx,mx,mz\n", 1, 2, "duplicate column"},
            Case{"mx,my\n1,2\n", 1, 0, "'mz'"},
        }) {

@@ -50,13 +50,15 @@ std::string where(std::size_t line, std::size_t column) {
   return s + ": ";
 }
 
-enum class NumberStatus { ok, empty, not_a_number, non_finite };
+enum class NumberStatus { ok, empty, not_a_number, non_finite, out_of_range };
 
 NumberStatus parse_number(std::string_view s, double& out) noexcept {
   if (s.empty()) return NumberStatus::empty;
   if (s.front() == '+') s.remove_prefix(1);
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return NumberStatus::not_a_number;
+  if (ptr != s.data() + s.size()) return NumberStatus::not_a_number;
+  if (ec == std::errc::result_out_of_range) return NumberStatus::out_of_range;  // 1e400, 1e-400
+  if (ec != std::errc()) return NumberStatus::not_a_number;
   return std::isfinite(out) ? NumberStatus::ok : NumberStatus::non_finite;
 }
 
@@ -127,6 +129,9 @@ bool parse_row(std::string_view line, std::size_t line_no, const Header& h, Cali
         return false;
       case NumberStatus::non_finite:
         err = {line_no, i + 1, prefix + "' is not finite"};
+        return false;
+      case NumberStatus::out_of_range:
+        err = {line_no, i + 1, prefix + "' is out of the range of a double"};
         return false;
     }
   }
