@@ -8,6 +8,29 @@ namespace cgw::calib {
 
 namespace {
 
+// Normal equations A^T A x = A^T b of a 3-column least-squares problem, accumulated as scalars:
+// Eigen's generic 3x3 outer-product update was the hot spot of estimate() (see PERFORMANCE.md).
+struct NormalEquations3 {
+  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, b0 = 0, b1 = 0, b2 = 0;
+  void add(double r0, double r1, double r2, double rhs) noexcept {
+    a00 += r0 * r0;
+    a01 += r0 * r1;
+    a02 += r0 * r2;
+    a11 += r1 * r1;
+    a12 += r1 * r2;
+    a22 += r2 * r2;
+    b0 += r0 * rhs;
+    b1 += r1 * rhs;
+    b2 += r2 * rhs;
+  }
+  Eigen::Matrix3d a() const noexcept {
+    Eigen::Matrix3d m;
+    m << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+    return m;
+  }
+  Eigen::Vector3d b() const noexcept { return {b0, b1, b2}; }
+};
+
 double rms_radial(std::span<const Eigen::Vector2d> pts, const Eigen::Vector2d& c, double r) {
   double s = 0.0;
   for (const auto& p : pts) {
@@ -32,14 +55,13 @@ std::optional<CircleFit> fit_circle(std::span<const Eigen::Vector2d> points) noe
   if (!(spread > 0.0)) return std::nullopt;
 
   // Kasa: x^2 + y^2 + D x + E y + F = 0, linear least squares.
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  NormalEquations3 kasa;
   for (const auto& p : points) {
     const Eigen::Vector2d q = (p - mean) / spread;
-    const Eigen::Vector3d row(q.x(), q.y(), 1.0);
-    ata += row * row.transpose();
-    atb += row * (-q.squaredNorm());
+    kasa.add(q.x(), q.y(), 1.0, -q.squaredNorm());
   }
+  const Eigen::Matrix3d ata = kasa.a();
+  const Eigen::Vector3d atb = kasa.b();
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
   if (ldlt.info() != Eigen::Success) return std::nullopt;
   const Eigen::Vector3d def = ldlt.solve(atb);
@@ -52,23 +74,21 @@ std::optional<CircleFit> fit_circle(std::span<const Eigen::Vector2d> points) noe
 
   // Gauss-Newton on d_i = |q_i - c| - r.
   for (int it = 0; it < 20; ++it) {
-    Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d jtd = Eigen::Vector3d::Zero();
+    NormalEquations3 gn;
     for (const auto& p : points) {
       const Eigen::Vector2d q = (p - mean) / spread;
       const Eigen::Vector2d diff = q - c;
       const double len = diff.norm();
       if (!(len > 0.0)) continue;
-      const Eigen::Vector3d j(-diff.x() / len, -diff.y() / len, -1.0);
-      jtj += j * j.transpose();
-      jtd += j * (len - r);
+      gn.add(-diff.x() / len, -diff.y() / len, -1.0, len - r);
     }
-    const Eigen::Vector3d step = jtj.ldlt().solve(-jtd);
+    const Eigen::Vector3d step = gn.a().ldlt().solve(-gn.b());
     if (!step.allFinite()) break;
     c += step.head<2>();
     r += step(2);
-    // Coordinates are scaled to unit spread: 1e-12 is far below any noise the data can carry.
-    if (step.norm() < 1e-12) break;
+    // Coordinates are scaled to unit spread: a 1e-10 step is far below any noise the data carry
+    // (noise-free data converge to rounding in the first steps anyway).
+    if (step.norm() < 1e-10) break;
   }
   if (!(r > 0.0) || !c.allFinite()) return std::nullopt;
 

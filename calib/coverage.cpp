@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "calib/attitude.hpp"
 #include "calib/units.hpp"
 
 namespace cgw::calib {
@@ -13,11 +14,8 @@ ArcCoverage measure_coverage(std::span<const double> angles_rad, double max_cont
   if (angles_rad.empty()) return cov;
   std::vector<double> deg;
   deg.reserve(angles_rad.size());
-  for (double a : angles_rad) {
-    double d = std::fmod(rad_to_deg(a), 360.0);
-    if (d < 0.0) d += 360.0;
-    deg.push_back(d);
-  }
+  for (double a : angles_rad)
+    deg.push_back(wrap_360(rad_to_deg(a)));
   std::sort(deg.begin(), deg.end());
   double uncovered = 0.0;
   double largest = 0.0;
