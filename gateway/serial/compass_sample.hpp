@@ -20,13 +20,13 @@ using Clock = std::chrono::steady_clock;
 // Device-reported status (HMR3000 PTNTHPR letters, saturation, ...), as a bit set.
 enum class DeviceStatus : std::uint16_t {
   none = 0,
-  heading_alarm = 1u << 0,   // the device flags its heading unusable
+  heading_alarm = 1u << 0,  // the device flags its heading unusable
   pitch_alarm = 1u << 1,
   roll_alarm = 1u << 2,
   field_saturated = 1u << 3,  // a magnetometer axis saturated (null XDR field)
   field_warning = 1u << 4,    // magnitude outside the device's warn limits
   tilt_warning = 1u << 5,
-  calibrating = 1u << 6,      // the device is in its own calibration/tuning mode
+  calibrating = 1u << 6,  // the device is in its own calibration/tuning mode
 };
 constexpr DeviceStatus operator|(DeviceStatus a, DeviceStatus b) noexcept {
   return static_cast<DeviceStatus>(static_cast<std::uint16_t>(a) | static_cast<std::uint16_t>(b));
@@ -52,7 +52,20 @@ struct CompassSample {
   // Specific force measured by the device's accelerometer, sensor frame, in g.
   std::optional<Eigen::Vector3d> accel_sensor_g;
 
+  // What the device reported beside the measurements, when it did (NMEA HDG deviation and
+  // variation, east positive; OS5000 temperature). Informational: the pipeline does not need them.
+  std::optional<double> deviation_east_deg;
+  std::optional<double> variation_east_deg;
+  std::optional<double> temperature_degC;
+
   DeviceStatus status = DeviceStatus::none;
 };
+
+// True when the sample carries at least one measurement (a status-only sample, e.g. an HMR3000
+// HPR sentence with every value in alarm, carries none). Only these keep the link out of no_data.
+inline bool has_measurement(const CompassSample& s) noexcept {
+  return s.heading_sensor_deg || s.pitch_sensor_deg || s.roll_sensor_deg || s.field_sensor_uT ||
+         s.accel_sensor_g;
+}
 
 }  // namespace cgw::serial
