@@ -1,0 +1,137 @@
+// Golden lines per protocol (tests/data/serial/*.golden), the hostile lines that every protocol
+// must reject (tests/data/serial/hostile_lines.tsv), and the helpers the parsers share.
+#include <string>
+#include <variant>
+
+#include <gtest/gtest.h>
+
+#include "gateway/serial/nmea_checksum.hpp"
+#include "gateway/serial/protocol.hpp"
+#include "gateway/serial/text_fields.hpp"
+#include "tests/serial/golden_file.hpp"
+
+namespace cgw::serial::test {
+namespace {
+
+const Clock::time_point kArrival = Clock::time_point(std::chrono::seconds(42));
+
+class GoldenLine : public ::testing::TestWithParam<GoldenCase> {};
+
+TEST_P(GoldenLine, ParsesAsExpected) {
+  const GoldenCase& c = GetParam();
+  ASSERT_TRUE(c.load_error.empty()) << c.load_error;
+  SCOPED_TRACE(c.file + ":" + std::to_string(c.line_no) + " '" + c.line + "'");
+  const ParseResult r = parse_line(c.config, c.line, kArrival);
+  check_expectation(r, c.expectation);
+  if (const auto* s = std::get_if<CompassSample>(&r)) {
+    EXPECT_EQ(s->arrival, kArrival);
+  }
+}
+
+std::string golden_name(const ::testing::TestParamInfo<GoldenCase>& p) {
+  return case_name(p.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hmr3300, GoldenLine, ::testing::ValuesIn(load_golden("hmr3300.golden")),
+                         golden_name);
+INSTANTIATE_TEST_SUITE_P(Hmr3000, GoldenLine, ::testing::ValuesIn(load_golden("hmr3000.golden")),
+                         golden_name);
+INSTANTIATE_TEST_SUITE_P(Nmea, GoldenLine, ::testing::ValuesIn(load_golden("nmea.golden")),
+                         golden_name);
+INSTANTIATE_TEST_SUITE_P(Os5000, GoldenLine, ::testing::ValuesIn(load_golden("os5000.golden")),
+                         golden_name);
+
+// ---- hostile lines ------------------------------------------------------------------------
+
+class HostileLine : public ::testing::TestWithParam<HostileCase> {};
+
+TEST_P(HostileLine, RejectedByEveryProtocolWithItsReason) {
+  const HostileCase& c = GetParam();
+  ASSERT_TRUE(c.load_error.empty()) << c.load_error;
+  std::string row = "hostile " + c.name + " (" + std::to_string(c.line.size()) + " bytes):";
+  for (const Protocol p :
+       {Protocol::hmr3300, Protocol::hmr3000, Protocol::nmea, Protocol::os5000}) {
+    ParserConfig config;
+    config.protocol = p;
+    const ParseResult r = parse_line(config, c.line, kArrival);
+    row += " " + std::string(protocol_name(p)) + "=" + describe(r);
+    const auto* j = std::get_if<Rejection>(&r);
+    ASSERT_NE(j, nullptr) << protocol_name(p) << " accepted hostile line " << c.name << ": "
+                          << describe(r);
+    EXPECT_EQ(to_string(j->reason), c.reasons[static_cast<std::size_t>(p)])
+        << protocol_name(p) << " on " << c.name;
+  }
+  std::cout << row << '\n';
+}
+
+std::string hostile_name(const ::testing::TestParamInfo<HostileCase>& p) {
+  return p.param.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Lines, HostileLine, ::testing::ValuesIn(load_hostile()), hostile_name);
+
+// ---- shared helpers -------------------------------------------------------------------------
+
+TEST(NmeaChecksum, MatchesTheResearchExamples) {
+  // Values recomputed independently in docs/research/serial_protocols.md.
+  EXPECT_EQ(nmea_frame('$', "PTNT,HPR"), "$PTNT,HPR*78");
+  EXPECT_EQ(nmea_frame('$', "TNHCQ,HDG"), "$TNHCQ,HDG*27");
+  EXPECT_EQ(nmea_frame('#', "BA4H=32T"), "#BA4H=32T*17");
+  EXPECT_EQ(nmea_frame('#', "!0000"), "#!0000*21");
+  EXPECT_EQ(nmea_checksum(""), 0);
+}
+
+TEST(NmeaChecksum, UnframeReportsEachStatus) {
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*15").status, ChecksumStatus::valid);
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*15").payload, "HCHDT,86.2,T");
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*15  ").status, ChecksumStatus::valid);
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*16").status, ChecksumStatus::mismatch);
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T").status, ChecksumStatus::missing);
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*1").status, ChecksumStatus::malformed);
+  EXPECT_EQ(unframe_sentence("$HCHDT,86.2,T*1Z").status, ChecksumStatus::malformed);
+}
+
+TEST(TextFields, StrictDecimalForm) {
+  EXPECT_EQ(parse_decimal("12.5"), 12.5);
+  EXPECT_EQ(parse_decimal(" -0.5 "), -0.5);
+  EXPECT_EQ(parse_decimal("+3"), 3.0);
+  EXPECT_EQ(parse_decimal(".5"), 0.5);
+  EXPECT_EQ(parse_decimal("5."), 5.0);
+  for (const char* bad :
+       {"", "-", ".", "1e5", "1E5", "inf", "nan", "0x10", "1.2.3", "1,5", "--1", "1 2", "+-1"}) {
+    EXPECT_FALSE(parse_decimal(bad).has_value()) << bad;
+  }
+  EXPECT_EQ(parse_integer("-1894"), -1894);
+  EXPECT_FALSE(parse_integer("12.0").has_value());
+  EXPECT_FALSE(parse_integer("1234567890123456789").has_value());
+}
+
+TEST(TextFields, SplitNeverOverflowsItsOutput) {
+  std::array<std::string_view, 3> out;
+  EXPECT_EQ(split_fields("a,b,c", ',', out), 3u);
+  EXPECT_EQ(out[2], "c");
+  EXPECT_EQ(split_fields("", ',', out), 1u);
+  EXPECT_FALSE(split_fields("a,b,c,d", ',', out).has_value());
+}
+
+TEST(ProtocolSelection, ByName) {
+  for (const char* name : {"hmr3300", "hmr3000", "os5000", "nmea"}) {
+    const auto p = protocol_from_name(name);
+    ASSERT_TRUE(p.has_value()) << name;
+    EXPECT_EQ(protocol_name(*p), name);
+  }
+  EXPECT_FALSE(protocol_from_name("HMR3300").has_value());
+  EXPECT_FALSE(protocol_from_name("nmea0183").has_value());
+}
+
+TEST(ProtocolSelection, Hmr3000RepliesOnlyUnderHmr3000) {
+  ParserConfig c;
+  c.protocol = Protocol::hmr3000;
+  EXPECT_TRUE(std::holds_alternative<DeviceMessage>(parse_line(c, "#!0000*21", kArrival)));
+  c.protocol = Protocol::nmea;
+  EXPECT_EQ(std::get<Rejection>(parse_line(c, "#!0000*21", kArrival)).reason,
+            RejectReason::unknown_sentence);
+}
+
+}  // namespace
+}  // namespace cgw::serial::test
