@@ -10,7 +10,9 @@ namespace cgw::calib {
 
 Compensator::Compensator(const CommittedCalibration& cal) noexcept
     : misalignment_(cal.misalignment),
-      body_from_sensor_(sensor_from_body(cal.misalignment).transpose()),
+      body_from_sensor_(cal.small_angle
+                            ? small_angle_body_from_sensor(cal.misalignment)
+                            : Eigen::Matrix3d(sensor_from_body(cal.misalignment).transpose())),
       iron_matrix_(Eigen::Matrix2d::Identity()),
       iron_offset_(Eigen::Vector2d::Zero()),
       iron_on_(cal.iron_correction_enabled && cal.in_plane_iron.has_value()) {

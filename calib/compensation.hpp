@@ -21,6 +21,9 @@ struct CommittedCalibration {
   Misalignment misalignment;                 // radians
   std::optional<InPlaneIron> in_plane_iron;  // from the swing, if it was fitted
   bool iron_correction_enabled = false;      // apply in_plane_iron (only if present)
+  // Remove the misalignment with the paper's small-angle Eq. 2 instead of the exact M^T. Only
+  // valid for about +-20 arc-minutes (docs/conventions.md); offered for comparison.
+  bool small_angle = false;
 };
 
 // What the compass said about its own tilt at the instant of the field reading.
