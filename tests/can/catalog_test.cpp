@@ -1,0 +1,212 @@
+// The message catalog against the protocol's requirements (issue 5): exact message and signal
+// names, VAL_ names, resolutions, cycle times, and the layout rules every signal must obey.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "can/message_catalog.hpp"
+#include "can/signal_codec.hpp"
+
+namespace {
+
+using namespace cgw::can;
+
+const MessageSpec* find_message(std::string_view name) {
+  for (const MessageSpec& m : kMessageCatalog) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
+}
+
+const SignalSpec* find_signal(const MessageSpec& m, std::string_view name) {
+  for (const SignalSpec& s : m.signals) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
+std::set<std::string> value_names(const SignalSpec& s) {
+  std::set<std::string> names;
+  for (std::int64_t raw = 0; raw < (std::int64_t{1} << s.length); ++raw) {
+    if (s.value_name != nullptr && !s.value_name(raw).empty()) {
+      names.insert(std::string(s.value_name(raw)));
+    }
+  }
+  return names;
+}
+
+struct Required {
+  std::string message;
+  std::vector<std::string> signals;
+};
+
+TEST(MessageCatalog, HasExactlyTheRequiredMessageAndSignalNames) {
+  const std::vector<Required> required = {
+      {"CompassHeading",
+       {"Heading", "Pitch", "Roll", "HeadingReference", "Compensated", "LevelAssumed",
+        "SensorState", "Counter"}},
+      {"CompassField", {"FieldX", "FieldY", "FieldZ"}},
+      {"CompassFieldRaw", {"RawFieldX", "RawFieldY", "RawFieldZ"}},
+      {"CalibrationStatus", {"State", "Progress", "CoverageDeg", "Samples", "Reason"}},
+      {"CalibrationResult", {"Alpha", "Beta", "SigmaAlpha", "SigmaBeta", "Quality", "Active"}},
+      {"GatewayCommand", {"Opcode", "Sequence", "Argument"}},
+      {"GatewayCommandAck", {"Opcode", "Sequence", "Result"}},
+      {"GatewayHealth",
+       {"Uptime", "SensorState", "BusState", "CalibrationFile", "SerialLinesAccepted",
+        "SerialLinesRejected", "CanFramesDropped", "CommandsRejected"}},
+  };
+  ASSERT_EQ(required.size(), kMessageCatalog.size());
+  for (const Required& r : required) {
+    const MessageSpec* m = find_message(r.message);
+    ASSERT_NE(m, nullptr) << r.message;
+    for (const std::string& s : r.signals) {
+      EXPECT_NE(find_signal(*m, s), nullptr) << r.message << "." << s;
+    }
+  }
+}
+
+TEST(MessageCatalog, IsIndexedByKindAndNamesAreUnique) {
+  std::set<std::string_view> names;
+  for (std::size_t i = 0; i < kMessageCatalog.size(); ++i) {
+    EXPECT_EQ(static_cast<std::size_t>(kMessageCatalog[i].kind), i);
+    EXPECT_TRUE(names.insert(kMessageCatalog[i].name).second) << kMessageCatalog[i].name;
+    std::set<std::string_view> signal_names;
+    for (const SignalSpec& s : kMessageCatalog[i].signals) {
+      EXPECT_TRUE(signal_names.insert(s.name).second) << s.name;
+    }
+    EXPECT_LE(kMessageCatalog[i].signals.size(), kMaxSignalsPerMessage);
+  }
+}
+
+TEST(MessageCatalog, SignalsFitTheFrameWithoutOverlapping) {
+  for (const MessageSpec& m : kMessageCatalog) {
+    EXPECT_EQ(m.dlc, 8) << m.name;
+    std::uint64_t used = 0;
+    for (const SignalSpec& s : m.signals) {
+      ASSERT_GE(s.length, 1) << m.name << "." << s.name;
+      ASSERT_LE(s.length, 32) << m.name << "." << s.name;
+      ASSERT_LE(s.start_bit + s.length, m.dlc * 8) << m.name << "." << s.name;
+      const std::uint64_t bits = ((std::uint64_t{1} << s.length) - 1) << s.start_bit;
+      EXPECT_EQ(used & bits, 0u) << m.name << "." << s.name << " overlaps another signal";
+      used |= bits;
+    }
+  }
+}
+
+TEST(MessageCatalog, EverySignalHasANotAvailableValueOutsideItsValidRange) {
+  for (const MessageSpec& m : kMessageCatalog) {
+    for (const SignalSpec& s : m.signals) {
+      SCOPED_TRACE(std::string(m.name) + "." + std::string(s.name));
+      const RawRange r = valid_raw_range(s);
+      const std::int64_t lo = s.is_signed ? -(std::int64_t{1} << (s.length - 1)) : 0;
+      const std::int64_t hi =
+          s.is_signed ? (std::int64_t{1} << (s.length - 1)) - 1 : (std::int64_t{1} << s.length) - 1;
+      EXPECT_GE(r.min, lo);
+      EXPECT_LE(r.max, hi);
+      EXPECT_LE(r.min, r.max);
+      EXPECT_TRUE(s.not_available_raw < r.min || s.not_available_raw > r.max);
+      EXPECT_GE(s.not_available_raw, lo);
+      EXPECT_LE(s.not_available_raw, hi);
+      // J1939 convention: all ones, or the largest positive value of a signed signal.
+      EXPECT_EQ(s.not_available_raw, hi);
+      // The physical limits are whole raw steps (the DBC's [min|max] decode exactly).
+      EXPECT_NEAR(s.offset + static_cast<double>(r.min) * s.scale, s.minimum, s.scale * 1e-6);
+      EXPECT_NEAR(s.offset + static_cast<double>(r.max) * s.scale, s.maximum, s.scale * 1e-6);
+      EXPECT_FALSE(s.comment.empty());
+      EXPECT_EQ(s.comment.find('"'), std::string_view::npos) << "quotes break CM_";
+    }
+    EXPECT_FALSE(m.comment.empty()) << m.name;
+  }
+}
+
+TEST(MessageCatalog, ValueTablesCarryTheRequiredNames) {
+  const auto names = [](std::string_view msg, std::string_view sig) {
+    const MessageSpec* m = find_message(msg);
+    const SignalSpec* s = m ? find_signal(*m, sig) : nullptr;
+    return s ? value_names(*s) : std::set<std::string>{};
+  };
+  const auto includes = [](const std::set<std::string>& have, std::set<std::string> want) {
+    return std::includes(have.begin(), have.end(), want.begin(), want.end());
+  };
+  EXPECT_EQ(names("CompassHeading", "HeadingReference"),
+            (std::set<std::string>{"Magnetic", "True"}));
+  const MessageSpec& heading = message_spec(MessageKind::compass_heading);
+  EXPECT_EQ(find_signal(heading, "HeadingReference")->value_name(0), "Magnetic");
+  EXPECT_EQ(find_signal(heading, "HeadingReference")->value_name(1), "True");
+  EXPECT_TRUE(includes(names("CompassHeading", "SensorState"), {"Ok", "NoData", "Disconnected"}));
+  EXPECT_TRUE(includes(names("CalibrationStatus", "State"),
+                       {"Idle", "Collecting", "Computing", "Ready", "Failed", "Committed"}));
+  EXPECT_TRUE(includes(names("CalibrationResult", "Quality"), {"Good", "Poor", "Rejected"}));
+  EXPECT_TRUE(
+      includes(names("GatewayCommand", "Opcode"),
+               {"StartCalibration", "FinishCalibration", "AbortCalibration", "CommitCalibration",
+                "RevertCalibration", "RequestStatus", "SetDeclination"}));
+  EXPECT_EQ(names("GatewayCommand", "Opcode"), names("GatewayCommandAck", "Opcode"));
+  EXPECT_TRUE(includes(
+      names("GatewayCommandAck", "Result"),
+      {"Ok", "RejectedInState", "BadArgument", "UnknownOpcode", "NotAuthorized", "Malformed"}));
+  EXPECT_TRUE(
+      includes(names("GatewayHealth", "BusState"), {"Active", "Passive", "BusOff", "Down"}));
+  EXPECT_EQ(names("CompassHeading", "Compensated"), (std::set<std::string>{"No", "Yes"}));
+  EXPECT_EQ(names("CompassHeading", "LevelAssumed"), (std::set<std::string>{"No", "Yes"}));
+  EXPECT_EQ(names("GatewayHealth", "CalibrationFile"),
+            (std::set<std::string>{"Ok", "Missing", "OtherSensor", "Corrupt"}));
+}
+
+TEST(MessageCatalog, ValueTablesComeFromTheWireEnums) {
+  // Every enumerator of every wire enum has a name, and the table lists exactly those.
+  const MessageSpec& ack = message_spec(MessageKind::gateway_command_ack);
+  const SignalSpec& result = *find_signal(ack, "Result");
+  for (int raw = 0; raw <= 5; ++raw) {
+    EXPECT_EQ(result.value_name(raw), wire_name(static_cast<CommandResult>(raw)));
+    EXPECT_FALSE(result.value_name(raw).empty()) << raw;
+  }
+  EXPECT_TRUE(result.value_name(6).empty());
+  EXPECT_EQ(find_signal(message_spec(MessageKind::calibration_status), "Reason")->value_name(7),
+            "SensorLost");
+}
+
+TEST(MessageCatalog, ResolutionsAndUnitsMeetTheRequirements) {
+  const auto sig = [](std::string_view msg, std::string_view name) -> const SignalSpec& {
+    return *find_signal(*find_message(msg), name);
+  };
+  EXPECT_LE(sig("CompassHeading", "Heading").scale, 0.01);
+  EXPECT_EQ(sig("CompassHeading", "Heading").unit, "deg");
+  EXPECT_LE(sig("CompassHeading", "Pitch").scale, 0.01);
+  EXPECT_LE(sig("CompassHeading", "Roll").scale, 0.01);
+  for (const char* f : {"FieldX", "FieldY", "FieldZ"}) {
+    EXPECT_LE(sig("CompassField", f).scale, 0.01);
+    EXPECT_EQ(sig("CompassField", f).unit, "uT");
+  }
+  for (const char* f : {"RawFieldX", "RawFieldY", "RawFieldZ"}) {
+    EXPECT_LE(sig("CompassFieldRaw", f).scale, 0.01);
+    EXPECT_EQ(sig("CompassFieldRaw", f).unit, "uT");
+  }
+  EXPECT_LE(sig("CalibrationResult", "Alpha").scale, 0.001);
+  EXPECT_LE(sig("CalibrationResult", "Beta").scale, 0.001);
+  EXPECT_EQ(sig("CalibrationResult", "SigmaAlpha").unit, "deg");
+  EXPECT_EQ(sig("CalibrationStatus", "Progress").unit, "%");
+  EXPECT_EQ(sig("GatewayCommand", "Sequence").length, 8);
+  const SignalSpec& arg = sig("GatewayCommand", "Argument");
+  EXPECT_EQ(arg.length, 32);
+  EXPECT_TRUE(arg.is_signed);
+}
+
+TEST(MessageCatalog, CycleTimesMatchTheProtocol) {
+  EXPECT_EQ(message_spec(MessageKind::compass_heading).cycle_time_ms, 100u);
+  EXPECT_EQ(message_spec(MessageKind::compass_field).cycle_time_ms, 100u);
+  EXPECT_EQ(message_spec(MessageKind::compass_field_raw).cycle_time_ms, 100u);
+  EXPECT_EQ(message_spec(MessageKind::calibration_status).cycle_time_ms, 5000u);
+  EXPECT_EQ(message_spec(MessageKind::calibration_status).fast_cycle_time_ms, 500u);
+  EXPECT_EQ(message_spec(MessageKind::gateway_health).cycle_time_ms, 1000u);
+  EXPECT_EQ(message_spec(MessageKind::gateway_command).cycle_time_ms, 0u);
+  EXPECT_EQ(message_spec(MessageKind::gateway_command).sender, Sender::service_tool);
+  EXPECT_EQ(message_spec(MessageKind::gateway_command_ack).sender, Sender::gateway);
+}
+
+}  // namespace

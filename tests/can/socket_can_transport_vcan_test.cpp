@@ -1,0 +1,386 @@
+// The SocketCAN transport on real sockets (vcan0, under tools/vcan-run, as root): kernel filters
+// and timestamps, error frames, ENOBUFS from a full qdisc (sch_plug holds frames until released),
+// and the interface going down/up and being deleted/recreated while a sender runs.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <boost/asio/buffer.hpp>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <gtest/gtest.h>
+
+#include <linux/can/error.h>
+
+#include "can/messages.hpp"
+#include "can/raw_protocol.hpp"
+#include "can/socket_can_transport.hpp"
+
+namespace {
+
+using namespace cgw::can;
+using namespace std::chrono_literals;
+
+// Runs the io_context until `done()` holds or `limit` passes (UML under load is slow, so tests
+// wait for conditions, not for fixed times); returns done().
+template <class Pred>
+bool run_until(boost::asio::io_context& io, Pred done,
+               std::chrono::milliseconds limit = std::chrono::seconds(10)) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (!done() && std::chrono::steady_clock::now() < deadline) {
+    io.restart();
+    io.run_for(10ms);
+  }
+  return done();
+}
+
+void sh(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << cmd;
+}
+
+// A plain second socket on vcan0 that sees what the transport puts on the bus.
+class Listener {
+ public:
+  explicit Listener(boost::asio::io_context& io, can_err_mask_t errors = 0) : sock_(io) {
+    reopen(errors);
+  }
+  void reopen(can_err_mask_t errors = 0) {
+    boost::system::error_code ec;
+    sock_.close(ec);
+    sock_.open(RawProtocol{});
+    std::error_code sec;
+    const int index = interface_index("vcan0", sec);
+    ASSERT_FALSE(sec) << sec.message();
+    if (errors != 0) sock_.set_option(ErrorFilter(errors));
+    sock_.non_blocking(true);
+    sock_.bind(RawEndpoint(index));
+  }
+  // Frames received so far (errors such as a one-off ENETDOWN are skipped).
+  std::vector<can_frame> drain() {
+    std::vector<can_frame> out;
+    for (int i = 0; i < 100000; ++i) {
+      can_frame f{};
+      boost::system::error_code ec;
+      const std::size_t n = sock_.receive(boost::asio::buffer(&f, sizeof f), 0, ec);
+      if (ec == boost::asio::error::would_block) break;
+      if (ec) continue;
+      if (n == sizeof f) out.push_back(f);
+    }
+    return out;
+  }
+  void send(const can_frame& f) { sock_.send(boost::asio::buffer(&f, sizeof f)); }
+
+ private:
+  RawProtocol::socket sock_;
+};
+
+can_frame frame(canid_t id, std::uint8_t value) {
+  can_frame f{};
+  f.can_id = id;
+  f.len = 1;
+  f.data[0] = value;
+  return f;
+}
+
+TransportConfig config(std::vector<can_filter> filters = {}) {
+  TransportConfig c;
+  c.interface = "vcan0";
+  c.filters = std::move(filters);
+  c.tx_capacity = 8;
+  return c;
+}
+
+TEST(SocketCanTransport, StartOnAMissingInterfaceThrowsWithTheErrnoText) {
+  boost::asio::io_context io;
+  TransportConfig c = config();
+  c.interface = "nosuchcan3";
+  SocketCanTransport t(io.get_executor(), c, {});
+  try {
+    t.start();
+    FAIL() << "start() should throw";
+  } catch (const std::system_error& e) {
+    EXPECT_EQ(e.code(), std::errc::no_such_device);
+    EXPECT_NE(std::string(e.what()).find("nosuchcan3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SocketCanTransport, ReceivesOnlyFilteredFramesWithKernelTimestamps) {
+  boost::asio::io_context io;
+  const IdScheme ids = default_scheme(false, 2);
+  std::vector<ReceivedFrame> got;
+  SocketCanTransport t(io.get_executor(), config(gateway_receive_filters(ids)),
+                       [&](const ReceivedFrame& f) { got.push_back(f); });
+  t.start();
+  Listener peer(io);
+
+  const auto before = std::chrono::system_clock::now();
+  peer.send(encode(GatewayCommandMsg{Opcode::request_status, 1, 0}, ids));  // ours
+  peer.send(encode(GatewayCommandMsg{Opcode::request_status, 2, 0}, default_scheme(false, 3)));
+  peer.send(frame(0x123, 1));
+  peer.send(encode(CompassHeadingMsg{}, ids));
+  peer.send(encode(GatewayCommandMsg{Opcode::abort_calibration, 3, 0}, ids));  // ours
+  // Frames arrive in order: once the last one is in, the ones in between were filtered out.
+  ASSERT_TRUE(run_until(io, [&] { return got.size() >= 2; }));
+  const auto after = std::chrono::system_clock::now();
+
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(decode<GatewayCommandMsg>(got[0].frame, ids)->sequence, 1);
+  EXPECT_EQ(decode<GatewayCommandMsg>(got[1].frame, ids)->sequence, 3);
+  for (const ReceivedFrame& f : got) {
+    ASSERT_TRUE(f.kernel_time);
+    EXPECT_GE(*f.kernel_time, before - 1ms);
+    EXPECT_LE(*f.kernel_time, after);
+    EXPECT_TRUE(f.from_local_host);
+    EXPECT_FALSE(f.own_echo);
+  }
+  EXPECT_LE(*got[0].kernel_time, *got[1].kernel_time);
+  EXPECT_EQ(t.counters().frames_received, 2u);
+
+  // Our own frames reach other local sockets (loopback) but not ourselves.
+  t.send(encode(GatewayCommandMsg{Opcode::request_status, 9, 0}, ids), TxClass::must_deliver);
+  std::vector<can_frame> seen;
+  ASSERT_TRUE(run_until(io, [&] {
+    for (const can_frame& f : peer.drain())
+      seen.push_back(f);
+    return !seen.empty();
+  }));
+  EXPECT_EQ(seen.back().can_id, can_id(MessageKind::gateway_command, ids));
+  peer.send(frame(0x123, 2));  // a frame after ours: once it is handled, ours was not delivered
+  io.restart();
+  io.run_for(100ms);
+  EXPECT_EQ(got.size(), 2u);
+}
+
+TEST(SocketCanTransport, ErrorFramesSetTheBusState) {
+  boost::asio::io_context io;
+  std::vector<BusState> changes;
+  SocketCanTransport t(io.get_executor(), config(), {}, [&](BusState s) { changes.push_back(s); });
+  t.start();
+  Listener injector(io);
+  const auto inject = [&](canid_t classes, std::uint8_t crtl) {
+    can_frame e{};
+    e.can_id = CAN_ERR_FLAG | classes;
+    e.len = CAN_ERR_DLC;
+    e.data[1] = crtl;
+    const auto before = t.counters().error_frames;
+    injector.send(e);
+    EXPECT_TRUE(run_until(io, [&] { return t.counters().error_frames > before; }));
+  };
+  inject(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING);
+  EXPECT_EQ(t.bus_state(), BusState::warning);
+  inject(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE);
+  EXPECT_EQ(t.bus_state(), BusState::passive);
+  inject(CAN_ERR_BUSOFF, 0);
+  EXPECT_EQ(t.bus_state(), BusState::bus_off);
+  inject(CAN_ERR_RESTARTED, 0);
+  EXPECT_EQ(t.bus_state(), BusState::active);
+  EXPECT_EQ(changes, (std::vector<BusState>{BusState::warning, BusState::passive, BusState::bus_off,
+                                            BusState::active}));
+  EXPECT_EQ(t.counters().error_frames, 4u);
+  EXPECT_EQ(t.counters().frames_received, 0u);  // error frames are not data
+}
+
+// sch_plug queues frames in the qdisc until told to release them; with a 64-byte limit it holds
+// four 16-byte CAN frames and answers the fifth with ENOBUFS, exactly like a full driver queue.
+void load_sch_plug() {
+  sh("modprobe sch_plug 2>/dev/null || insmod /usr/lib/uml/modules/$(uname -r)/kernel/net/sched/"
+     "sch_plug.ko 2>/dev/null || grep -q '^sch_plug ' /proc/modules");
+}
+
+TEST(SocketCanTransport, EnobufsIsRetriedOnATimerWhileThePeriodicValueIsReplaced) {
+  load_sch_plug();
+  sh("tc qdisc add dev vcan0 root plug limit 64");
+  boost::asio::io_context io;
+  Listener peer(io);
+  SocketCanTransport t(io.get_executor(), config(), {});
+  t.start();
+
+  const canid_t periodic = 0x500;
+  t.send(frame(periodic, 1), TxClass::periodic);
+  for (std::uint8_t a = 1; a <= 3; ++a)
+    t.send(frame(0x540, a), TxClass::must_deliver);
+  EXPECT_EQ(t.counters().sent, 4u);
+  EXPECT_EQ(t.counters().enobufs, 0u);
+  EXPECT_EQ(t.send(frame(0x540, 4), TxClass::must_deliver), PushResult::queued);
+  EXPECT_EQ(t.counters().enobufs, 1u);  // the qdisc is full
+  for (int v = 2; v <= 50; ++v)
+    t.send(frame(periodic, static_cast<std::uint8_t>(v)), TxClass::periodic);
+  t.send(frame(0x540, 5), TxClass::must_deliver);
+  t.send(frame(0x540, 6), TxClass::must_deliver);
+  EXPECT_EQ(t.queued(), 4u);  // ack 4, the periodic frame (value 50), acks 5 and 6
+
+  // The retry timer keeps trying while the qdisc stays plugged.
+  EXPECT_TRUE(run_until(io, [&] { return t.counters().enobufs >= 3; }));
+  EXPECT_EQ(t.counters().sent, 4u);
+
+  sh("tc qdisc change dev vcan0 root plug release_indefinite");
+  EXPECT_TRUE(run_until(io, [&] { return t.queued() == 0; }));
+
+  const TransportCounters c = t.counters();
+  EXPECT_EQ(c.sent, 8u);
+  EXPECT_EQ(t.queued(), 0u);
+  EXPECT_EQ(c.queue.replaced, 48u);
+  EXPECT_EQ(c.queue.evicted, 0u);
+  EXPECT_EQ(c.queue.refused_must_deliver, 0u);
+  EXPECT_EQ(c.must_deliver_failed, 0u);
+  EXPECT_EQ(c.frames_not_sent(), 48u);
+  EXPECT_EQ(t.bus_state(), BusState::active);
+
+  std::vector<std::pair<canid_t, int>> seen;
+  for (const can_frame& f : peer.drain())
+    seen.emplace_back(f.can_id, f.data[0]);
+  const std::vector<std::pair<canid_t, int>> expected = {{periodic, 1}, {0x540, 1}, {0x540, 2},
+                                                         {0x540, 3},    {0x540, 4}, {periodic, 50},
+                                                         {0x540, 5},    {0x540, 6}};
+  EXPECT_EQ(seen, expected);
+  sh("tc qdisc del dev vcan0 root");
+}
+
+// A sender pushing one periodic frame every 10 ms, as the gateway does.
+class PeriodicSender {
+ public:
+  PeriodicSender(boost::asio::io_context& io, SocketCanTransport& t) : timer_(io), t_(t) { tick(); }
+  std::uint8_t last_sent() const { return value_; }
+
+ private:
+  void tick() {
+    value_ = next_counter(value_);
+    t_.send(encode(CompassHeadingMsg{100.0, 0.0, 0.0, HeadingReference::magnetic, true,
+                                     SensorState::ok, value_},
+                   default_scheme(false)),
+            TxClass::periodic);
+    timer_.expires_after(10ms);
+    timer_.async_wait([this](boost::system::error_code ec) {
+      if (!ec) tick();
+    });
+  }
+  boost::asio::steady_timer timer_;
+  SocketCanTransport& t_;
+  std::uint8_t value_ = 0;
+};
+
+std::vector<std::uint8_t> heading_counters(const std::vector<can_frame>& frames) {
+  std::vector<std::uint8_t> out;
+  for (const can_frame& f : frames) {
+    if (const auto m = decode<CompassHeadingMsg>(f, default_scheme(false)))
+      out.push_back(m->counter);
+  }
+  return out;
+}
+
+TEST(SocketCanTransport, InterfaceDownAndUpWhileSending) {
+  boost::asio::io_context io;
+  Listener peer(io);
+  std::vector<BusState> changes;
+  SocketCanTransport t(io.get_executor(), config(), {}, [&](BusState s) { changes.push_back(s); });
+  t.start();
+  PeriodicSender sender(io, t);
+  std::vector<can_frame> before;
+  EXPECT_TRUE(run_until(io, [&] {
+    for (const can_frame& f : peer.drain())
+      before.push_back(f);
+    return heading_counters(before).size() >= 5;
+  }));
+
+  sh("ip link set vcan0 down");
+  EXPECT_TRUE(run_until(io, [&] { return t.bus_state() == BusState::down; }));
+  EXPECT_EQ(t.link(), LinkState::down);
+  EXPECT_GE(t.counters().link_down_events, 1u);
+  // The sender keeps going; its frame replaces itself in the queue instead of piling up.
+  const auto replaced_at_down = t.counters().queue.replaced;
+  EXPECT_TRUE(run_until(io, [&] { return t.counters().queue.replaced >= replaced_at_down + 10; }));
+  EXPECT_LE(t.queued(), 1u);
+  EXPECT_EQ(t.bus_state(), BusState::down);
+  t.send(encode(GatewayCommandAckMsg{Opcode::request_status, 42, CommandResult::ok},
+                default_scheme(false)),
+         TxClass::must_deliver);
+  peer.drain();  // discard what arrived before the outage (and the socket's ENETDOWN)
+
+  sh("ip link set vcan0 up");
+  std::vector<can_frame> after;
+  const auto ack_arrived = [&] {
+    return std::any_of(after.begin(), after.end(), [](const can_frame& f) {
+      const auto a = decode<GatewayCommandAckMsg>(f, default_scheme(false));
+      return a && a->sequence == 42;
+    });
+  };
+  EXPECT_TRUE(run_until(io, [&] {
+    for (const can_frame& f : peer.drain())
+      after.push_back(f);
+    return heading_counters(after).size() >= 10 && ack_arrived();
+  })) << "sending resumed, and the ack queued while down was delivered";
+  EXPECT_EQ(t.bus_state(), BusState::active);
+  EXPECT_EQ(t.link(), LinkState::up);
+  EXPECT_EQ(t.counters().reopens, 0u);  // ENETDOWN keeps the socket
+  EXPECT_EQ(t.counters().must_deliver_failed, 0u);
+  ASSERT_GE(changes.size(), 2u);
+  EXPECT_EQ(changes[changes.size() - 2], BusState::down);
+  EXPECT_EQ(changes.back(), BusState::active);
+}
+
+TEST(SocketCanTransport, InterfaceDeletedAndRecreatedWhileSending) {
+  boost::asio::io_context io;
+  Listener peer(io);
+  int received = 0;
+  SocketCanTransport t(io.get_executor(), config({{0x123, CAN_SFF_MASK | CAN_EFF_FLAG}}),
+                       [&](const ReceivedFrame&) { ++received; });
+  t.start();
+  PeriodicSender sender(io, t);
+  peer.send(frame(0x123, 1));
+  std::vector<can_frame> before;
+  EXPECT_TRUE(run_until(io, [&] {
+    for (const can_frame& f : peer.drain())
+      before.push_back(f);
+    return heading_counters(before).size() >= 5 && received == 1;
+  }));
+
+  sh("ip link del vcan0");
+  EXPECT_TRUE(run_until(io, [&] { return t.counters().reopen_attempts >= 3; }))
+      << "reopen is retried with backoff";
+  EXPECT_EQ(t.bus_state(), BusState::down);
+  EXPECT_EQ(t.link(), LinkState::gone);
+  EXPECT_GE(t.counters().device_gone_events, 1u);
+  EXPECT_EQ(t.counters().reopens, 0u);
+  t.send(encode(GatewayCommandAckMsg{Opcode::commit_calibration, 7, CommandResult::ok},
+                default_scheme(false)),
+         TxClass::must_deliver);
+
+  // Recreated but still down: the transport reopens and waits for the link.
+  sh("ip link add dev vcan0 type vcan");
+  EXPECT_TRUE(run_until(io, [&] { return t.counters().reopens == 1; }));
+  EXPECT_EQ(t.link(), LinkState::down);
+  EXPECT_EQ(t.bus_state(), BusState::down);
+
+  sh("ip link set up vcan0");
+  peer.reopen();  // the old listener socket was unbound with the old interface
+  std::vector<can_frame> after;
+  const auto ack_arrived = [&] {
+    return std::any_of(after.begin(), after.end(), [](const can_frame& f) {
+      const auto a = decode<GatewayCommandAckMsg>(f, default_scheme(false));
+      return a && a->sequence == 7;
+    });
+  };
+  EXPECT_TRUE(run_until(io, [&] {
+    for (const can_frame& f : peer.drain())
+      after.push_back(f);
+    return heading_counters(after).size() >= 10 && ack_arrived();
+  })) << "sending resumed on the new interface, with the ack queued while it was gone";
+  EXPECT_EQ(t.link(), LinkState::up);
+  EXPECT_EQ(t.bus_state(), BusState::active);
+  EXPECT_EQ(t.counters().reopens, 1u);
+  EXPECT_EQ(t.counters().must_deliver_failed, 0u);
+
+  // The reopened socket has its filters again and receives.
+  peer.send(frame(0x124, 2));
+  peer.send(frame(0x123, 2));
+  EXPECT_TRUE(run_until(io, [&] { return received == 2; }));
+  io.restart();
+  io.run_for(50ms);
+  EXPECT_EQ(received, 2);
+}
+
+}  // namespace

@@ -1,0 +1,76 @@
+// The send queue policy: latest periodic value wins, must-deliver frames are never dropped
+// silently, eviction order when full.
+#include "can/tx_queue.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+using namespace cgw::can;
+
+can_frame frame(canid_t id, std::uint8_t value) {
+  can_frame f{};
+  f.can_id = id;
+  f.len = 1;
+  f.data[0] = value;
+  return f;
+}
+
+TEST(TxQueue, PeriodicFrameReplacesItsStalePredecessorInPlace) {
+  TxQueue q(8);
+  EXPECT_EQ(q.push(frame(0x500, 1), TxClass::periodic), PushResult::queued);
+  EXPECT_EQ(q.push(frame(0x510, 1), TxClass::periodic), PushResult::queued);
+  EXPECT_EQ(q.push(frame(0x500, 2), TxClass::periodic), PushResult::replaced);
+  EXPECT_EQ(q.push(frame(0x500, 3), TxClass::periodic), PushResult::replaced);
+  ASSERT_EQ(q.size(), 2u);
+  EXPECT_EQ(q.front().frame.can_id, 0x500u);  // kept its place in line
+  EXPECT_EQ(q.front().frame.data[0], 3);      // with the latest value
+  EXPECT_EQ(q.counters().replaced, 2u);
+}
+
+TEST(TxQueue, MustDeliverFramesAreNeverMerged) {
+  TxQueue q(8);
+  q.push(frame(0x540, 1), TxClass::must_deliver);
+  q.push(frame(0x540, 2), TxClass::must_deliver);
+  q.push(frame(0x540, 3), TxClass::periodic);  // not merged into a must-deliver frame either
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.counters().replaced, 0u);
+  q.pop_front();
+  EXPECT_EQ(q.front().frame.data[0], 2);
+}
+
+TEST(TxQueue, FullQueueEvictsTheOldestPeriodicFrame) {
+  TxQueue q(3);
+  q.push(frame(0x540, 1), TxClass::must_deliver);
+  q.push(frame(0x500, 1), TxClass::periodic);
+  q.push(frame(0x510, 1), TxClass::periodic);
+  EXPECT_EQ(q.push(frame(0x560, 1), TxClass::must_deliver), PushResult::queued_after_eviction);
+  EXPECT_EQ(q.counters().evicted, 1u);
+  // Order now: ack 0x540, 0x510, result 0x560.
+  EXPECT_EQ(q.front().frame.can_id, 0x540u);
+  q.pop_front();
+  EXPECT_EQ(q.front().frame.can_id, 0x510u);
+}
+
+TEST(TxQueue, FullOfMustDeliverFramesRefusesAndCounts) {
+  TxQueue q(2);
+  q.push(frame(0x540, 1), TxClass::must_deliver);
+  q.push(frame(0x540, 2), TxClass::must_deliver);
+  EXPECT_EQ(q.push(frame(0x540, 3), TxClass::must_deliver), PushResult::refused);
+  EXPECT_EQ(q.push(frame(0x500, 3), TxClass::periodic), PushResult::refused);
+  EXPECT_EQ(q.counters().refused_must_deliver, 1u);
+  EXPECT_EQ(q.counters().refused_periodic, 1u);
+  EXPECT_EQ(q.size(), 2u);
+  EXPECT_EQ(q.front().frame.data[0], 1);  // nothing queued was touched
+}
+
+TEST(TxQueue, ReplacementWorksEvenWhenFull) {
+  TxQueue q(2);
+  q.push(frame(0x500, 1), TxClass::periodic);
+  q.push(frame(0x540, 1), TxClass::must_deliver);
+  EXPECT_EQ(q.push(frame(0x500, 9), TxClass::periodic), PushResult::replaced);
+  EXPECT_EQ(q.counters().evicted, 0u);
+  EXPECT_EQ(q.front().frame.data[0], 9);
+}
+
+}  // namespace
