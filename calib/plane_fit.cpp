@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "calib/normal_equations.hpp"
+
 namespace cgw::calib {
 
 Eigen::Vector3d PlaneFit::in_plane_u() const noexcept {
@@ -49,22 +51,10 @@ std::optional<PlaneFit> fit_plane(std::span<const Eigen::Vector3d> points) noexc
     mean += p;
   const double n = static_cast<double>(points.size());
   mean /= n;
-  double sxx = 0.0, sxy = 0.0, sxz = 0.0, syy = 0.0, syz = 0.0, szz = 0.0;
-  for (const auto& p : points) {
-    const double dx = p.x() - mean.x();
-    const double dy = p.y() - mean.y();
-    const double dz = p.z() - mean.z();
-    sxx += dx * dx;
-    sxy += dx * dy;
-    sxz += dx * dz;
-    syy += dy * dy;
-    syz += dy * dz;
-    szz += dz * dz;
-  }
-  Eigen::Matrix3d scatter;
-  scatter << sxx, sxy, sxz,  //
-      sxy, syy, syz,         //
-      sxz, syz, szz;
+  NormalEquations3 sums;
+  for (const auto& p : points)
+    sums.add(p.x() - mean.x(), p.y() - mean.y(), p.z() - mean.z());
+  const Eigen::Matrix3d scatter = sums.a();
 
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter);
   if (es.info() != Eigen::Success) return std::nullopt;
