@@ -1,7 +1,5 @@
 #include "gateway/serial/nmea_checksum.hpp"
 
-#include <optional>
-
 namespace cgw::serial {
 namespace {
 
@@ -41,6 +39,15 @@ UnframedSentence unframe_sentence(std::string_view line) noexcept {
   const auto given = static_cast<std::uint8_t>((*hi << 4) | *lo);
   return {payload,
           given == nmea_checksum(payload) ? ChecksumStatus::valid : ChecksumStatus::mismatch};
+}
+
+std::optional<RejectReason> checksum_rejection(ChecksumStatus status,
+                                               bool require_checksum) noexcept {
+  if (status == ChecksumStatus::mismatch || status == ChecksumStatus::malformed) {
+    return RejectReason::bad_checksum;
+  }
+  if (status == ChecksumStatus::missing && require_checksum) return RejectReason::missing_checksum;
+  return std::nullopt;
 }
 
 std::string nmea_frame(char lead, std::string_view payload) {

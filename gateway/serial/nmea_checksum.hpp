@@ -6,8 +6,11 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
+
+#include "gateway/serial/parse_result.hpp"
 
 namespace cgw::serial {
 
@@ -30,6 +33,11 @@ struct UnframedSentence {
 
 // `line` starts with its lead character and has no terminator; trailing spaces are ignored.
 UnframedSentence unframe_sentence(std::string_view line) noexcept;
+
+// Why a line with this checksum status is rejected (bad_checksum for a wrong or malformed one,
+// missing_checksum for none when one is required), or nothing when it may be parsed.
+std::optional<RejectReason> checksum_rejection(ChecksumStatus status,
+                                               bool require_checksum) noexcept;
 
 // "<lead><payload>*HH", e.g. nmea_frame('$', "PTNT,HPR") == "$PTNT,HPR*78".
 std::string nmea_frame(char lead, std::string_view payload);

@@ -241,11 +241,8 @@ ParseResult ptntccd(Fields f, Clock::time_point arrival, const NmeaOptions& opti
 ParseResult hmr3000_reply(std::string_view text, const NmeaOptions& options) noexcept {
   if (!options.accept_hmr3000_replies) return Rejection{RejectReason::unknown_sentence};
   const UnframedSentence u = unframe_sentence(text);
-  if (u.status == ChecksumStatus::mismatch || u.status == ChecksumStatus::malformed) {
-    return Rejection{RejectReason::bad_checksum};
-  }
-  if (u.status == ChecksumStatus::missing && options.require_checksum) {
-    return Rejection{RejectReason::missing_checksum};
+  if (const auto r = checksum_rejection(u.status, options.require_checksum)) {
+    return Rejection{*r};
   }
   return DeviceMessage{u.payload == "!0000" ? DeviceMessageKind::command_ack
                                             : DeviceMessageKind::config_reply};
@@ -261,11 +258,8 @@ ParseResult parse_nmea(std::string_view line, Clock::time_point arrival,
   if (text.front() != '$') return Rejection{RejectReason::unknown_sentence};
 
   const UnframedSentence u = unframe_sentence(text);
-  if (u.status == ChecksumStatus::mismatch || u.status == ChecksumStatus::malformed) {
-    return Rejection{RejectReason::bad_checksum};
-  }
-  if (u.status == ChecksumStatus::missing && options.require_checksum) {
-    return Rejection{RejectReason::missing_checksum};
+  if (const auto r = checksum_rejection(u.status, options.require_checksum)) {
+    return Rejection{*r};
   }
 
   std::array<std::string_view, kMaxFields> storage;

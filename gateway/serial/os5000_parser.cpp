@@ -66,11 +66,8 @@ ParseResult parse_os5000(std::string_view line, Clock::time_point arrival,
   const std::string_view text = trim_spaces(line);
   if (text.front() != '$') return Rejection{RejectReason::unknown_sentence};
   const UnframedSentence u = unframe_sentence(text);
-  if (u.status == ChecksumStatus::mismatch || u.status == ChecksumStatus::malformed) {
-    return Rejection{RejectReason::bad_checksum};
-  }
-  if (u.status == ChecksumStatus::missing && options.require_checksum) {
-    return Rejection{RejectReason::missing_checksum};
+  if (const auto r = checksum_rejection(u.status, options.require_checksum)) {
+    return Rejection{*r};
   }
   std::string_view rest = u.payload;
   if (rest.empty() || rest.front() != 'C') return Rejection{RejectReason::unknown_sentence};

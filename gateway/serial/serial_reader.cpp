@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <termios.h>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include <boost/asio/buffer.hpp>
@@ -93,6 +94,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   struct PendingWrite {
     std::string bytes;
     std::function<void(bool)> done;
+    bool finished = false;  // done() called and counted
   };
 
   Impl(asio::io_context& io_, ReaderConfig cfg, ReaderCallbacks cb_, ClockFn clock_)
@@ -191,8 +193,10 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
     port.close(ignored);
     init_timer.cancel();
     framer.reset();
-    // Writes not yet started fail now; the one in flight fails in its own handler.
+    // Every pending command fails now. The one in flight keeps its bytes (async_write still
+    // reads them) until its handler, which finds its callback already used.
     const std::size_t keep = writing ? 1 : 0;
+    if (writing) finish_write(writes.front(), false);
     while (writes.size() > keep) {
       PendingWrite w = std::move(writes.back());
       writes.pop_back();
@@ -220,7 +224,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
         [this, g](std::string_view line) {
           if (g == generation && !stopped) handle_line(line);
         },
-        [this] {
+        [this, g] {
+          if (g != generation || stopped) return;
           AtomicCounters::bump(counters.rejected[static_cast<std::size_t>(RejectReason::too_long)]);
           if (cb.on_rejected) cb.on_rejected(RejectReason::too_long, {});
         });
@@ -232,7 +237,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
     if (const auto* s = std::get_if<CompassSample>(&result)) {
       AtomicCounters::bump(counters.lines_accepted);
       if (has_measurement(*s)) feed(LinkEvent::valid_sample);
-      if (cb.on_sample) cb.on_sample(*s);
+      if (cb.on_sample && !stopped) cb.on_sample(*s);  // on_state may have stopped us
     } else if (const auto* r = std::get_if<Rejection>(&result)) {
       AtomicCounters::bump(counters.rejected[static_cast<std::size_t>(r->reason)]);
       if (cb.on_rejected) cb.on_rejected(r->reason, line);
@@ -279,7 +284,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
     PendingWrite w = std::move(writes.front());
     writes.pop_front();
     const bool ok = !ec && g == generation;
-    finish_write(w, ok);
+    if (!w.finished) finish_write(w, ok);
     if (ec && g == generation && !stopped) {
       last_error = to_std(ec);
       feed(LinkEvent::io_failed);
@@ -297,8 +302,9 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   }
 
   void finish_write(PendingWrite& w, bool ok) {
+    w.finished = true;
     AtomicCounters::bump(ok ? counters.commands_written : counters.commands_failed);
-    if (w.done) w.done(ok);
+    if (w.done) std::exchange(w.done, nullptr)(ok);
   }
 
   // ---- life cycle -----------------------------------------------------------------------------
@@ -324,7 +330,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
     wake_timer.cancel();
     init_timer.cancel();
     watch.reset();
-    cb = {};
+    // The callbacks stay (stop() may run inside one of them); `stopped` silences them.
   }
 
   asio::io_context& io;

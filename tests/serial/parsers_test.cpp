@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gateway/serial/line_framer.hpp"
 #include "gateway/serial/nmea_checksum.hpp"
 #include "gateway/serial/protocol.hpp"
 #include "gateway/serial/text_fields.hpp"
@@ -69,6 +70,46 @@ std::string hostile_name(const ::testing::TestParamInfo<HostileCase>& p) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lines, HostileLine, ::testing::ValuesIn(load_hostile()), hostile_name);
+
+// The same lines as a byte stream through the framer, terminated and then all run together
+// without any terminator: nothing gets through, and the framer's memory stays fixed.
+TEST(HostileStream, NothingGetsThroughTheFramerAndParsers) {
+  const std::vector<HostileCase> cases = load_hostile();
+  ASSERT_GT(cases.size(), 30u);
+  std::string terminated, unterminated;
+  for (const HostileCase& c : cases) {
+    terminated += c.line + "\r\n";
+    unterminated += c.line;
+  }
+  for (const Protocol p :
+       {Protocol::hmr3300, Protocol::hmr3000, Protocol::nmea, Protocol::os5000}) {
+    ParserConfig config;
+    config.protocol = p;
+    for (const std::string* stream : {&terminated, &unterminated}) {
+      LineFramer framer;
+      int lines = 0, overflows = 0, samples = 0;
+      framer.feed(
+          std::span<const char>(stream->data(), stream->size()),
+          [&](std::string_view line) {
+            ++lines;
+            if (std::holds_alternative<CompassSample>(parse_line(config, line, kArrival))) {
+              ++samples;
+              ADD_FAILURE() << protocol_name(p) << " accepted '" << line << "'";
+            }
+          },
+          [&] { ++overflows; });
+      EXPECT_EQ(samples, 0);
+      EXPECT_LE(framer.pending(), framer.max_line_length());
+      if (stream == &terminated) {
+        EXPECT_EQ(overflows, 4);  // the three 10 kB lines and the 269-byte XDR
+        EXPECT_GT(lines, 30);
+      } else {
+        EXPECT_EQ(lines, 0);  // no terminator anywhere: no line, only overflows
+        EXPECT_GE(overflows, 1);
+      }
+    }
+  }
+}
 
 // ---- shared helpers -------------------------------------------------------------------------
 
