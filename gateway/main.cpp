@@ -1,0 +1,51 @@
+// compass-gateway: reads the compass on a serial line, compensates its installation error and
+// puts heading, attitude and field on CAN; calibrates on command over CAN. Configuration:
+// docs/configuration.md (exit status 2 for a bad value, naming the key).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <variant>
+
+#include <boost/asio/io_context.hpp>
+
+#include "can/dbc_writer.hpp"
+#include "gateway/core/config_loader.hpp"
+#include "gateway/core/logging.hpp"
+#include "gateway/gateway_app.hpp"
+
+int main(int argc, char** argv) {
+  using namespace cgw::gateway;
+  CLI::App app{
+      "compass-gateway: electronic compass -> CAN gateway with installation-error "
+      "compensation and rotation calibration over CAN"};
+  bool print_dbc = false;
+  app.add_flag("--print-dbc", print_dbc,
+               "Print the DBC of the configured CAN identifiers (node id, base id, 11/29-bit) "
+               "and exit; with the defaults it is the shipped dbc/compass_gateway.dbc");
+  const ConfigOutcome outcome = load_config(app, argc, argv);
+  if (const auto* err = std::get_if<ConfigError>(&outcome)) {
+    std::cerr << "compass-gateway: " << err->message << "\n";
+    return kConfigErrorExitStatus;
+  }
+  if (const auto* info = std::get_if<InformationRequested>(&outcome)) {
+    std::cout << info->text;
+    return 0;
+  }
+  const GatewayConfig& config = std::get<GatewayConfig>(outcome);
+  if (print_dbc) {
+    std::cout << cgw::can::dbc_text(id_scheme(config.can));
+    return 0;
+  }
+
+  auto log = setup_logging(config.log.level);
+  try {
+    boost::asio::io_context io;
+    GatewayApp gateway(io, config, log);
+    gateway.start();
+    io.run();
+  } catch (const std::exception& e) {
+    log->critical("compass-gateway: {}", e.what());
+    return 1;
+  }
+  return 0;
+}
