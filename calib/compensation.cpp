@@ -15,7 +15,8 @@ Compensator::Compensator(const CommittedCalibration& cal) noexcept
                             : Eigen::Matrix3d(sensor_from_body(cal.misalignment).transpose())),
       iron_matrix_(Eigen::Matrix2d::Identity()),
       iron_offset_(Eigen::Vector2d::Zero()),
-      iron_on_(cal.iron_correction_enabled && cal.in_plane_iron.has_value()) {
+      iron_on_(cal.iron_correction_enabled && cal.in_plane_iron.has_value()),
+      small_angle_(cal.small_angle) {
   if (iron_on_) {
     iron_matrix_ = cal.in_plane_iron->soft_iron_correction;
     iron_offset_ = cal.in_plane_iron->hard_iron_body_xy;
@@ -40,6 +41,8 @@ CarrierField Compensator::compensate(const Eigen::Vector3d& field_sensor, const 
     down_body = body_from_sensor_ * down_from_tilt(deg_to_rad(*tilt.pitch_sensor_deg),
                                                    deg_to_rad(*tilt.roll_sensor_deg));
     have_down = true;
+    // Eq. 2 is not a rotation: the down vector loses its unit length (second order).
+    if (small_angle_) down_body.normalize();
   }
   if (have_down) {
     out.heading_magnetic_deg = heading_from_unit_down_deg(b, down_body);

@@ -61,6 +61,7 @@ class Compensator {
   Eigen::Matrix2d iron_matrix_;       // identity when the iron correction is off
   Eigen::Vector2d iron_offset_;       // zero when off
   bool iron_on_ = false;
+  bool small_angle_ = false;
 };
 
 // Convenience for one-off use (builds a Compensator each call).

@@ -1,6 +1,7 @@
 // Sign conventions of attitude and heading, checked on constructed cases, and the live
 // compensation (field, tilt, heading, iron, attitude input).
 #include <cmath>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,26 @@ TEST(Compensation, WithoutTiltTheCarrierIsAssumedLevel) {
   // Uncompensated, the 2-3 degree tilt of the sensor with a steep field costs degrees.
   const double raw = wrap_360(rad_to_deg(std::atan2(-v.field.y(), v.field.x())));
   EXPECT_GT(std::abs(wrap_180(raw - 250.0)), 2.0);
+}
+
+TEST(Compensation, SmallAngleEq2IsCloseAtArcMinutesAndWrongAtDegrees) {
+  // At the paper's +-20 arc-minutes Eq. 2 agrees with the exact inverse to second order; at
+  // 5/10 degrees it is visibly off (conventions.md). The exact path is the default.
+  for (const auto& [m, lo, hi] :
+       {std::tuple{Misalignment{deg_to_rad(0.33), deg_to_rad(-0.33)}, 0.0, 0.01},
+        std::tuple{Misalignment{deg_to_rad(5.0), deg_to_rad(10.0)}, 0.05, 10.0}}) {
+    CommittedCalibration cal{m, std::nullopt, false};
+    const SensorView v = sensor_view(m, 30.0, 20.0, -12.0);
+    SensorTilt tilt;
+    tilt.pitch_sensor_deg = v.attitude.pitch_deg;
+    tilt.roll_sensor_deg = v.attitude.roll_deg;
+    EXPECT_NEAR(Compensator(cal).compensate(v.field, tilt).heading_magnetic_deg, 30.0, 1e-9);
+    cal.small_angle = true;
+    const double err =
+        std::abs(wrap_180(Compensator(cal).compensate(v.field, tilt).heading_magnetic_deg - 30.0));
+    EXPECT_GE(err, lo);
+    EXPECT_LT(err, hi);
+  }
 }
 
 TEST(Compensation, InPlaneIronOnlyWhenEnabled) {
