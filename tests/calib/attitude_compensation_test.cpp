@@ -153,8 +153,8 @@ TEST(Compensation, SmallAngleEq2IsCloseAtArcMinutesAndWrongAtDegrees) {
   // At the paper's +-20 arc-minutes Eq. 2 agrees with the exact inverse to second order; at
   // 5/10 degrees it is visibly off (conventions.md). The exact path is the default.
   for (const auto& [m, lo, hi] :
-       {std::tuple{Misalignment{deg_to_rad(0.33), deg_to_rad(-0.33)}, 0.0, 0.01},
-        std::tuple{Misalignment{deg_to_rad(5.0), deg_to_rad(10.0)}, 0.05, 10.0}}) {
+       {std::tuple{Misalignment{deg_to_rad(0.33), deg_to_rad(-0.33)}, 0.0, 0.002},
+        std::tuple{Misalignment{deg_to_rad(5.0), deg_to_rad(10.0)}, 0.3, 1.0}}) {
     CommittedCalibration cal{m, std::nullopt, false};
     const SensorView v = sensor_view(m, 30.0, 20.0, -12.0);
     SensorTilt tilt;
