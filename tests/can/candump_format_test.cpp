@@ -2,7 +2,6 @@
 // can-utils 2023.03, captured on vcan0 under tools/vcan-run with the flags named in each case).
 #include "can/candump_format.hpp"
 
-#include <cstring>
 #include <string>
 #include <vector>
 
@@ -156,7 +155,8 @@ TEST(CandumpFormat, ParsesRealCandumpOutput) {
     EXPECT_EQ(p.record.fd, c.fd);
     EXPECT_EQ(p.record.direction, c.direction);
     ASSERT_LE(c.data.size(), 8u);
-    EXPECT_EQ(0, std::memcmp(p.record.frame.data, c.data.data(), c.data.size()));
+    const std::vector<std::uint8_t> got(p.record.frame.data, p.record.frame.data + c.data.size());
+    EXPECT_EQ(got, c.data);
   }
 }
 

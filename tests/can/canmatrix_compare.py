@@ -10,52 +10,16 @@ canmatrix finds the right message for its ID; every signal decodes to the given 
 the DBC names "NotAvailable" (which is also its GenSigStartValue). With --table, prints each log
 line and canmatrix's decoding of it.
 """
-import contextlib
-import io
 import json
-import logging
+import os
 import re
 import sys
 
-# Importing canmatrix.formats logs one warning per optional format whose Python module Debian does
-# not ship (arxml, xlsx, ...): about the installation, not about our DBC, so not shown. Warnings
-# while the DBC loads are collected and fail the check (load_dbc).
-logging.disable(logging.WARNING)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from canmatrix_strict import load_dbc, not_available_raw as na_raw  # noqa: E402  (first: quiet import)
 import canmatrix  # noqa: E402
-import canmatrix.formats  # noqa: E402
-logging.disable(logging.NOTSET)
 
 LOG_LINE = re.compile(r"^\((\d+\.\d+)\)\s+(\S+)\s+([0-9A-F]{3}|[0-9A-F]{8})#([0-9A-F]*)(\s+[RT])?$")
-
-
-class Collect(logging.Handler):
-    def __init__(self):
-        super().__init__(logging.WARNING)
-        self.records = []
-
-    def emit(self, record):
-        self.records.append(record)
-
-
-def load_dbc(path):
-    collect = Collect()
-    logging.getLogger().addHandler(collect)
-    logging.getLogger().setLevel(logging.WARNING)
-    printed = io.StringIO()
-    try:
-        with contextlib.redirect_stdout(printed):  # canmatrix prints "error with line no" here
-            db = canmatrix.formats.loadp_flat(path)
-    finally:
-        logging.getLogger().removeHandler(collect)
-    problems = [f"{r.name}: {r.getMessage()}" for r in collect.records]
-    if printed.getvalue():
-        problems.append(f"printed: {printed.getvalue().strip()}")
-    return db, problems
-
-
-def na_raw(signal):
-    names = [int(raw) for raw, name in signal.values.items() if name == "NotAvailable"]
-    return names[0] if len(names) == 1 else None
 
 
 def fmt(signal, decoded):

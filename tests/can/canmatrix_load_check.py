@@ -4,17 +4,11 @@ protocol's messages and signals with the names the protocol requires.
 
     canmatrix_load_check.py dbc/compass_gateway.dbc
 """
-import contextlib
-import io
-import logging
+import os
 import sys
 
-# Importing canmatrix.formats logs one warning per optional format whose Python module Debian does
-# not ship (arxml, xlsx, ...): about the installation, not about our DBC, so not shown. Warnings
-# while the DBC loads are collected below and fail the check.
-logging.disable(logging.WARNING)
-import canmatrix.formats  # noqa: E402
-logging.disable(logging.NOTSET)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from canmatrix_strict import load_dbc, not_available_raw  # noqa: E402
 
 REQUIRED = {
     "CompassHeading": ["Heading", "Pitch", "Roll", "HeadingReference", "Compensated",
@@ -34,29 +28,9 @@ CYCLE_MS = {"CompassHeading": 100, "CompassField": 100, "CompassFieldRaw": 100,
             "GatewayCommandAck": 0, "CalibrationResult": 0}
 
 
-class Collect(logging.Handler):
-    def __init__(self):
-        super().__init__(logging.WARNING)
-        self.records = []
-
-    def emit(self, record):
-        self.records.append(record)
-
-
 def main():
     path = sys.argv[1]
-    collect = Collect()
-    root = logging.getLogger()
-    root.addHandler(collect)
-    root.setLevel(logging.WARNING)
-    printed = io.StringIO()
-    with contextlib.redirect_stdout(printed):  # canmatrix prints "error with line no" here
-        db = canmatrix.formats.loadp_flat(path)
-    root.removeHandler(collect)
-
-    failures = [f"canmatrix logged {r.levelname}: {r.getMessage()}" for r in collect.records]
-    if printed.getvalue():
-        failures.append(f"canmatrix printed: {printed.getvalue().strip()}")
+    db, failures = load_dbc(path)
     names = {f.name: f for f in db.frames}
     if set(names) != set(REQUIRED):
         failures.append(f"messages {sorted(names)} != {sorted(REQUIRED)}")
@@ -77,8 +51,7 @@ def main():
                 failures.append(f"{message}.{s.name}: no comment")
             elif "Not available: raw" not in s.comment:
                 failures.append(f"{message}.{s.name}: comment does not give the not-available value")
-            na = [int(k) for k, v in s.values.items() if v == "NotAvailable"]
-            if len(na) != 1:
+            if not_available_raw(s) is None:
                 failures.append(f"{message}.{s.name}: no NotAvailable VAL_ entry")
             if not s.is_little_endian:
                 failures.append(f"{message}.{s.name}: not little-endian")

@@ -18,6 +18,7 @@
 #include "can/messages.hpp"
 #include "can/raw_protocol.hpp"
 #include "can/socket_can_transport.hpp"
+#include "tests/can/test_frames.hpp"
 
 namespace {
 
@@ -78,13 +79,7 @@ class Listener {
   RawProtocol::socket sock_;
 };
 
-can_frame frame(canid_t id, std::uint8_t value) {
-  can_frame f{};
-  f.can_id = id;
-  f.len = 1;
-  f.data[0] = value;
-  return f;
-}
+using test::frame;
 
 TransportConfig config(std::vector<can_filter> filters = {}) {
   TransportConfig c;
@@ -272,6 +267,13 @@ std::vector<std::uint8_t> heading_counters(const std::vector<can_frame>& frames)
   return out;
 }
 
+bool has_ack(const std::vector<can_frame>& frames, std::uint8_t sequence) {
+  return std::any_of(frames.begin(), frames.end(), [&](const can_frame& f) {
+    const auto a = decode<GatewayCommandAckMsg>(f, default_scheme(false));
+    return a && a->sequence == sequence;
+  });
+}
+
 TEST(SocketCanTransport, InterfaceDownAndUpWhileSending) {
   boost::asio::io_context io;
   Listener peer(io);
@@ -302,12 +304,7 @@ TEST(SocketCanTransport, InterfaceDownAndUpWhileSending) {
 
   sh("ip link set vcan0 up");
   std::vector<can_frame> after;
-  const auto ack_arrived = [&] {
-    return std::any_of(after.begin(), after.end(), [](const can_frame& f) {
-      const auto a = decode<GatewayCommandAckMsg>(f, default_scheme(false));
-      return a && a->sequence == 42;
-    });
-  };
+  const auto ack_arrived = [&] { return has_ack(after, 42); };
   EXPECT_TRUE(run_until(io, [&] {
     for (const can_frame& f : peer.drain())
       after.push_back(f);
@@ -358,12 +355,7 @@ TEST(SocketCanTransport, InterfaceDeletedAndRecreatedWhileSending) {
   sh("ip link set up vcan0");
   peer.reopen();  // the old listener socket was unbound with the old interface
   std::vector<can_frame> after;
-  const auto ack_arrived = [&] {
-    return std::any_of(after.begin(), after.end(), [](const can_frame& f) {
-      const auto a = decode<GatewayCommandAckMsg>(f, default_scheme(false));
-      return a && a->sequence == 7;
-    });
-  };
+  const auto ack_arrived = [&] { return has_ack(after, 7); };
   EXPECT_TRUE(run_until(io, [&] {
     for (const can_frame& f : peer.drain())
       after.push_back(f);

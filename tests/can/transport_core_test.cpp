@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/can/test_frames.hpp"
+
 namespace {
 
 using namespace cgw::can;
@@ -50,13 +52,7 @@ std::error_code err(std::errc e) {
   return std::make_error_code(e);
 }
 
-can_frame frame(canid_t id, std::uint8_t value) {
-  can_frame f{};
-  f.can_id = id;
-  f.len = 1;
-  f.data[0] = value;
-  return f;
-}
+using test::frame;
 
 const TransportTimings kTimings{};  // 2 ms .. 50 ms, probe 200 ms, reopen 50 ms .. 2 s
 const TransportClock::time_point t0{std::chrono::seconds(1000)};

@@ -4,17 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/can/test_frames.hpp"
+
 namespace {
 
 using namespace cgw::can;
 
-can_frame frame(canid_t id, std::uint8_t value) {
-  can_frame f{};
-  f.can_id = id;
-  f.len = 1;
-  f.data[0] = value;
-  return f;
-}
+using test::frame;
 
 TEST(TxQueue, PeriodicFrameReplacesItsStalePredecessorInPlace) {
   TxQueue q(8);
