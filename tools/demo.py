@@ -31,6 +31,14 @@ def mean(xs):
     return sum(xs) / len(xs) if xs else float("nan")
 
 
+def mean_angle_deg(xs):
+    """Circular mean: 359.9 and 0.1 average to 0, not 180."""
+    xs = list(xs)
+    s = sum(math.sin(math.radians(x)) for x in xs)
+    c = sum(math.cos(math.radians(x)) for x in xs)
+    return math.degrees(math.atan2(s, c)) % 360.0 if xs else float("nan")
+
+
 def angle_diff(a, b):
     return (a - b + 180.0) % 360.0 - 180.0
 
@@ -85,9 +93,9 @@ def show(label, frames, truth, t0, t1):
     tx = mean(float(r["field_body_x_uT"]) for r in rows)
     ty = mean(float(r["field_body_y_uT"]) for r in rows)
     tz = mean(float(r["field_body_z_uT"]) for r in rows)
-    th = mean(float(r["heading_true_deg"]) for r in rows)
+    th = mean_angle_deg(float(r["heading_true_deg"]) for r in rows)
     fx, fy, fz = (mean(f[k] for f in fields) for k in ("FieldX", "FieldY", "FieldZ"))
-    hd = mean(h["Heading"] for h in heads)
+    hd = mean_angle_deg(h["Heading"] for h in heads)
     comp = heads[-1].named.get("Compensated") if heads else "?"
     print(f"-- {label} (Compensated={comp}, {len(heads)} headings, {len(fields)} fields averaged)")
     print(f"   CompassHeading.Heading {hd:8.3f} deg   truth {th:8.3f}   error {angle_diff(hd, th):+7.3f} deg")

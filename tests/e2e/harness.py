@@ -75,7 +75,8 @@ class Gateway:
         return rc
 
     def log_text(self):
-        self.log.flush()
+        if not self.log.closed:
+            self.log.flush()
         with open(self.logpath) as f:
             return f.read()
 
@@ -126,6 +127,14 @@ def wait_heading(client, timeout=10.0, state="Ok"):
 def mean(xs):
     xs = list(xs)
     return sum(xs) / len(xs) if xs else float("nan")
+
+
+def mean_angle_deg(xs):
+    """Circular mean: 359.9 and 0.1 average to 0, not 180."""
+    xs = list(xs)
+    s = sum(math.sin(math.radians(x)) for x in xs)
+    c = sum(math.cos(math.radians(x)) for x in xs)
+    return math.degrees(math.atan2(s, c)) % 360.0 if xs else float("nan")
 
 
 def angle_diff_deg(a, b):

@@ -124,8 +124,9 @@ class E2eCalibration(unittest.TestCase):
                 truth = mean(harness.truth_between(rows, ta, tb, key))
                 got = mean(f[f"Field{axis}"] for f in fields)
                 err[axis] = got - truth
-            truth_h = mean(harness.truth_between(rows, ta, tb, "heading_true_deg"))
-            err["heading"] = angle_diff_deg(mean(h["Heading"] for h in heads), truth_h)
+            truth_h = harness.mean_angle_deg(harness.truth_between(rows, ta, tb, "heading_true_deg"))
+            err["heading"] = angle_diff_deg(harness.mean_angle_deg(h["Heading"] for h in heads),
+                                            truth_h)
             print(f"{label}: field error X {err['X']:+.3f} Y {err['Y']:+.3f} Z {err['Z']:+.3f} uT,"
                   f" heading error {err['heading']:+.3f} deg")
             return err
@@ -290,6 +291,7 @@ class E2eCommandsAndPersistence(unittest.TestCase):
 
         # Restart: the reverted calibration (A) is loaded and applied.
         self.assertEqual(gw.stop(), 0)
+        c.collect(0.5)  # drain what the first gateway sent before it stopped
         env.gateway(sim_b.link, gw_args, name="gateway2")
         h = wait_heading(c, 10)
         self.assertEqual(h.named["Compensated"], "Yes")
