@@ -27,28 +27,17 @@ target_link_libraries(cgw_gateway_core
   PRIVATE nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Boost::headers cgw::warnings)
 target_compile_definitions(cgw_gateway_core PRIVATE CGW_VERSION="${PROJECT_VERSION}")
 
-# Deployment: the hardened systemd unit and the example configuration. The unit names the
-# installed binary and configuration paths, so it is rewritten for the install prefix (with
-# CMAKE_INSTALL_PREFIX=/usr it is installed unchanged).
-set(_cgw_unit_src ${PROJECT_SOURCE_DIR}/gateway/systemd/compass-gateway.service)
-set(_cgw_unit_out ${CMAKE_CURRENT_BINARY_DIR}/compass-gateway.service)
-file(READ ${_cgw_unit_src} _cgw_unit)
-string(REPLACE "/usr/bin/compass-gateway" "${CMAKE_INSTALL_FULL_BINDIR}/compass-gateway"
-       _cgw_unit "${_cgw_unit}")
-string(REPLACE "/etc/compass-gateway/" "${CMAKE_INSTALL_FULL_SYSCONFDIR}/compass-gateway/"
-       _cgw_unit "${_cgw_unit}")
-file(GENERATE OUTPUT ${_cgw_unit_out} CONTENT "${_cgw_unit}")
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_cgw_unit_src})
-install(FILES ${_cgw_unit_out} DESTINATION lib/systemd/system)
-
-set(_cgw_example ${PROJECT_SOURCE_DIR}/gateway/compass-gateway.example.toml)
-install(FILES ${_cgw_example} DESTINATION ${CMAKE_INSTALL_DATADIR}/compass-gateway)
-# The live configuration: installed from the example, never over an administrator's edits.
+# Deployment: the hardened systemd unit and the example configuration, installed by
+# install_deployment.cmake at install time, so that `cmake --install --prefix P` and DESTDIR
+# work: the unit's ExecStart and --config paths are rewritten for the install prefix (with
+# /usr they stay as in the source), and the live configuration is created from the example only
+# when there is none (never over an administrator's edits).
 install(CODE "
-  set(_dest \"\$ENV{DESTDIR}${CMAKE_INSTALL_FULL_SYSCONFDIR}/compass-gateway\")
-  if(EXISTS \"\${_dest}/compass-gateway.toml\")
-    message(STATUS \"Keeping: \${_dest}/compass-gateway.toml\")
-  else()
-    file(INSTALL \"${_cgw_example}\" DESTINATION \"\${_dest}\" RENAME compass-gateway.toml)
-  endif()
+  set(CGW_UNIT_SOURCE \"${PROJECT_SOURCE_DIR}/gateway/systemd/compass-gateway.service\")
+  set(CGW_EXAMPLE_CONFIG \"${PROJECT_SOURCE_DIR}/gateway/compass-gateway.example.toml\")
+  set(CGW_BINDIR \"${CMAKE_INSTALL_BINDIR}\")
+  set(CGW_SYSCONFDIR \"${CMAKE_INSTALL_SYSCONFDIR}\")
+  set(CGW_DATADIR \"${CMAKE_INSTALL_DATADIR}\")
+  set(CGW_STAGING_DIR \"${CMAKE_CURRENT_BINARY_DIR}\")
 ")
+install(SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/install_deployment.cmake)

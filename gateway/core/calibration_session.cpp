@@ -160,7 +160,8 @@ void CalibrationSession::on(const Command& c, SessionClock::time_point now, Sess
   // The ack goes first so that the tool sees it before any status the command causes.
   const std::size_t ack_at = out.size();
   out.emplace_back(SendAck{static_cast<std::uint8_t>(c.opcode), c.sequence, CommandResult::ok});
-  std::get<SendAck>(out[ack_at]).result = decide(c, now, out);
+  const CommandResult result = decide(c, now, out);
+  std::get<SendAck>(out[ack_at]).result = result;
 }
 
 CommandResult CalibrationSession::decide(const Command& c, SessionClock::time_point now,

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <initializer_list>
 #include <limits>
@@ -488,12 +489,21 @@ using Origins = std::map<std::string, std::string>;
 
 void apply_file(const std::string& file, GatewayConfig& cfg, Origins& origins,
                 std::vector<std::string>& errors) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::is_regular_file(status)) {
+    errors.push_back(
+        file + ": cannot be read: " + (ec ? ec.message() : std::string("not a regular file")));
+    return;
+  }
   toml::table root;
   try {
     root = toml::parse_file(file);
   } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    errors.push_back(position(file, src) + ": " + std::string(e.description()));
+    errors.push_back(position(file, e.source()) + ": " + std::string(e.description()));
+    return;
+  } catch (const std::exception& e) {
+    errors.push_back(file + ": cannot be read: " + e.what());
     return;
   }
   for (const auto& [section_key, section_node] : root) {

@@ -37,7 +37,9 @@ using ConfigOutcome = std::variant<GatewayConfig, InformationRequested, ConfigEr
 ConfigOutcome load_config(int argc, const char* const* argv);
 
 // The same, on an App the caller prepared (e.g. with extra flags of its own, which it reads
-// after a successful return). The configuration's options are added to `app`.
+// after a successful return). The configuration's options (and --config, --version) are added
+// to `app`: call it once per App, and do not add options of the same names (CLI11 throws
+// CLI::OptionAlreadyAdded, a programming error, not a configuration error).
 ConfigOutcome load_config(CLI::App& app, int argc, const char* const* argv);
 
 // Description of one configuration key, for documentation checks and tooling.

@@ -25,3 +25,10 @@ if(CGW_SYSTEMD_ANALYZE)
 else()
   message(WARNING "systemd-analyze not found: gateway_systemd_unit_test is not registered")
 endif()
+
+# The install rules of the systemd unit and the configuration (prefixes, DESTDIR, no overwrite).
+cgw_add_script_test(gateway_install_test
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
+          ${PROJECT_BINARY_DIR}/gateway/core/cmake_install.cmake
+          ${PROJECT_SOURCE_DIR}/gateway/systemd/compass-gateway.service
+  TIMEOUT 60)

@@ -86,6 +86,12 @@ std::vector<Eigen::Vector3d> swing(const calib::Misalignment& m, int n, double a
   return out;
 }
 
+FieldSample field_only(const Eigen::Vector3d& f) {
+  FieldSample s;
+  s.field_sensor_uT = f;
+  return s;
+}
+
 template <class A>
 std::vector<A> all(const SessionActions& actions) {
   std::vector<A> out;
@@ -139,7 +145,7 @@ class Harness {
       now += 100ms;
       for (auto& a : handle(Tick{}))
         out.push_back(std::move(a));
-      for (auto& a : handle(FieldSample{f, std::nullopt, std::nullopt, std::nullopt})) {
+      for (auto& a : handle(field_only(f))) {
         out.push_back(std::move(a));
       }
     }
@@ -569,7 +575,7 @@ TEST(CalibrationSession, ASampleArrivingAfterTheDeadlineFailsFirst) {
   Harness h;
   ASSERT_EQ(ack(h.command(Opcode::start_calibration, 1)), OK);
   h.now += 2s;
-  const SessionActions out = h.handle(FieldSample{Eigen::Vector3d(20, 0, 44)});
+  const SessionActions out = h.handle(field_only(Eigen::Vector3d(20, 0, 44)));
   EXPECT_EQ(h.state(), CalibrationState::failed);
   EXPECT_EQ(h.reason(), can::Reason::timeout);
   EXPECT_EQ(h.session.state().coverage.samples, 0u);
@@ -579,8 +585,8 @@ TEST(CalibrationSession, ASampleArrivingAfterTheDeadlineFailsFirst) {
 TEST(CalibrationSession, NonFiniteSamplesAreIgnored) {
   Harness h;
   ASSERT_EQ(ack(h.command(Opcode::start_calibration)), OK);
-  h.handle(FieldSample{Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 1, 2)});
-  h.handle(FieldSample{Eigen::Vector3d(1, std::numeric_limits<double>::infinity(), 2)});
+  h.handle(field_only(Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 1, 2)));
+  h.handle(field_only(Eigen::Vector3d(1, std::numeric_limits<double>::infinity(), 2)));
   EXPECT_TRUE(h.session.state().samples.empty());
 }
 

@@ -347,7 +347,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{{"--allow-mode-switch", "sometimes"}, "calibration.allow_sensor_mode_switch"},
         BadValue{{"--log-level", "verbose"}, "log.level"},
         BadValue{{"--no-such-flag", "1"}, "--no-such-flag"},
-        BadValue{{"--config", "/nonexistent/compass.toml"}, "/nonexistent/compass.toml"}));
+        BadValue{{"--config", "/nonexistent/compass.toml"}, "/nonexistent/compass.toml"},
+        BadValue{{"--config", "/"}, "/"}));
 
 struct BadFile {
   std::string toml;
