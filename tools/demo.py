@@ -127,8 +127,8 @@ def run(c, truth_path, t_start):
         if d is None or d.name != "CalibrationStatus":
             continue
         state = d.named["State"]
-        if state == "Collecting" and (last is None or d["Samples"] != last):
-            last = d["Samples"]
+        if state == "Collecting" and (last is None or d["CoverageDeg"] >= last + 30.0):
+            last = d["CoverageDeg"]
             print(f"   CalibrationStatus {state:10s} Progress {d['Progress']:5.1f} %  "
                   f"CoverageDeg {d['CoverageDeg']:5.1f}  Samples {int(d['Samples'])}")
         if state in ("Ready", "Failed"):
