@@ -196,9 +196,10 @@ TEST(SimHmr3300, DisconnectAndReturnAtTheSameLink) {
   const auto reconnected = h.wait_state(LinkState::connected, 2, 5000ms);
   ASSERT_TRUE(reconnected);
   const double ms = ms_between(second->at, *reconnected);
+  // The simulator links the new pty before printing its path, so this can be slightly negative.
   std::printf(
-      "compass-sim disconnect: %s -> %s, reader reconnected %.1f ms after the new path "
-      "was printed\n",
+      "compass-sim disconnect: %s -> %s, reader reconnected %.1f ms after the new path line "
+      "reached the test\n",
       first->text.c_str(), second->text.c_str(), ms);
   EXPECT_LT(ms, 1000.0);
   const std::size_t before = h.sample_count();

@@ -92,6 +92,19 @@ TEST(LineFramer, RejectsABadCapAtStartUp) {
 
 class LinkMachineTest : public ::testing::Test {
  protected:
+  // Starts and lets `n` opens fail, each retried when due; returns the time of the last retry
+  // (an open is then in flight).
+  Clock::time_point fail_opens(int n) {
+    m.handle(LinkEvent::start, t0);
+    Clock::time_point now = t0;
+    for (int i = 0; i < n; ++i) {
+      m.handle(LinkEvent::open_failed, now);
+      now = *m.next_wake();
+      m.handle(LinkEvent::timer, now);
+    }
+    return now;
+  }
+
   Clock::time_point t0 = Clock::time_point(std::chrono::hours(1));
   LinkMachine m{LinkTiming{{100ms, 2000ms}, 500ms, 20ms}};
 };
@@ -136,26 +149,14 @@ TEST_F(LinkMachineTest, IoFailureClosesReportsAndRetriesAfter100ms) {
 }
 
 TEST_F(LinkMachineTest, SuccessResetsTheBackoff) {
-  m.handle(LinkEvent::start, t0);
-  Clock::time_point now = t0;
-  for (int i = 0; i < 5; ++i) {
-    m.handle(LinkEvent::open_failed, now);
-    now = *m.next_wake();
-    m.handle(LinkEvent::timer, now);
-  }
+  const Clock::time_point now = fail_opens(5);
   m.handle(LinkEvent::open_succeeded, now);
   m.handle(LinkEvent::io_failed, now + 1s);
   EXPECT_EQ(*m.next_wake() - (now + 1s), 100ms);
 }
 
 TEST_F(LinkMachineTest, DeviceAppearedSkipsTheRemainingBackoff) {
-  m.handle(LinkEvent::start, t0);
-  Clock::time_point now = t0;
-  for (int i = 0; i < 6; ++i) {  // grow the backoff to the cap
-    m.handle(LinkEvent::open_failed, now);
-    now = *m.next_wake();
-    m.handle(LinkEvent::timer, now);
-  }
+  const Clock::time_point now = fail_opens(6);  // grow the backoff to the cap
   m.handle(LinkEvent::open_failed, now);
   EXPECT_EQ(*m.next_wake() - now, 2000ms);
   const LinkActions a = m.handle(LinkEvent::device_appeared, now + 300ms);
