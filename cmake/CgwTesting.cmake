@@ -27,16 +27,19 @@ endif()
 
 set(CGW_GTEST_LIBS GTest::gmock GTest::gtest GTest::gtest_main)
 
-# cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...] [LABELS <label>...])
+# cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...])
+# Every discovered case gets the label `unit` (gtest_discover_tests splits a list value of
+# PROPERTIES into separate properties, so a second label cannot be passed this way; select
+# module tests with `ctest -R`).
 function(cgw_add_unit_test name)
-  cmake_parse_arguments(A "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "unit;${A_LABELS}" TIMEOUT 300)
+                       PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()
 
 # cgw_add_vcan_test(<name> SOURCES <src>... [LIBS <lib>...] [IFACES n] [TIMEOUT s])

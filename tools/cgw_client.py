@@ -7,6 +7,7 @@ Run with Debian's interpreter (/usr/bin/python3), which has python3-can and pyth
 
 import contextlib
 import io
+import math
 import os
 import sys
 import time
@@ -139,6 +140,24 @@ class GatewayClient:
         if ack is None:
             raise TimeoutError(f"no GatewayCommandAck for {opcode} seq {sequence}")
         return ack.named.get("Result", str(ack.values.get("Result")))
+
+
+# Small statistics the clients (demo, e2e tests) use on decoded values.
+def mean(xs):
+    xs = list(xs)
+    return sum(xs) / len(xs) if xs else float("nan")
+
+
+def mean_angle_deg(xs):
+    """Circular mean: 359.9 and 0.1 average to 0, not 180."""
+    xs = list(xs)
+    s = sum(math.sin(math.radians(x)) for x in xs)
+    c = sum(math.cos(math.radians(x)) for x in xs)
+    return math.degrees(math.atan2(s, c)) % 360.0 if xs else float("nan")
+
+
+def angle_diff_deg(a, b):
+    return (a - b + 180.0) % 360.0 - 180.0
 
 
 def _pack(frame, raw_values):

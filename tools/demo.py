@@ -18,29 +18,12 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from cgw_client import GatewayClient  # noqa: E402
+from cgw_client import GatewayClient, angle_diff_deg, mean, mean_angle_deg  # noqa: E402
 
 ALPHA, BETA = 4.0, -2.5  # injected misalignment, degrees
 HARD_IRON = (3.0, -2.0, 0.0)  # sensor frame, uT
 NOISE = 0.05  # uT, 1 sigma per axis
 H, V = 20.0, 45.0  # horizontal and vertical field, uT
-
-
-def mean(xs):
-    xs = list(xs)
-    return sum(xs) / len(xs) if xs else float("nan")
-
-
-def mean_angle_deg(xs):
-    """Circular mean: 359.9 and 0.1 average to 0, not 180."""
-    xs = list(xs)
-    s = sum(math.sin(math.radians(x)) for x in xs)
-    c = sum(math.cos(math.radians(x)) for x in xs)
-    return math.degrees(math.atan2(s, c)) % 360.0 if xs else float("nan")
-
-
-def angle_diff(a, b):
-    return (a - b + 180.0) % 360.0 - 180.0
 
 
 def main():
@@ -98,11 +81,11 @@ def show(label, frames, truth, t0, t1):
     hd = mean_angle_deg(h["Heading"] for h in heads)
     comp = heads[-1].named.get("Compensated") if heads else "?"
     print(f"-- {label} (Compensated={comp}, {len(heads)} headings, {len(fields)} fields averaged)")
-    print(f"   CompassHeading.Heading {hd:8.3f} deg   truth {th:8.3f}   error {angle_diff(hd, th):+7.3f} deg")
+    print(f"   CompassHeading.Heading {hd:8.3f} deg   truth {th:8.3f}   error {angle_diff_deg(hd, th):+7.3f} deg")
     print(f"   CompassField  X {fx:8.3f}  Y {fy:8.3f}  Z {fz:8.3f} uT")
     print(f"   truth (body)  X {tx:8.3f}  Y {ty:8.3f}  Z {tz:8.3f} uT")
     print(f"   error         X {fx - tx:+8.3f}  Y {fy - ty:+8.3f}  Z {fz - tz:+8.3f} uT")
-    return angle_diff(hd, th)
+    return angle_diff_deg(hd, th)
 
 
 def read_truth(path):

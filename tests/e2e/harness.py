@@ -19,7 +19,7 @@ BINARY_DIR = os.environ.get("CGW_BINARY_DIR", os.path.join(SOURCE_DIR, "build"))
 BIN = os.path.join(BINARY_DIR, "bin")
 sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
 
-from cgw_client import GatewayClient  # noqa: E402
+from cgw_client import GatewayClient, angle_diff_deg, mean, mean_angle_deg  # noqa: E402,F401
 
 DBC = os.path.join(SOURCE_DIR, "dbc", "compass_gateway.dbc")
 
@@ -122,23 +122,6 @@ def wait_heading(client, timeout=10.0, state="Ok"):
     return client.wait_for(lambda d: d.name == "CompassHeading"
                            and d.named.get("SensorState") == state
                            and d.values.get("Heading") is not None, timeout)
-
-
-def mean(xs):
-    xs = list(xs)
-    return sum(xs) / len(xs) if xs else float("nan")
-
-
-def mean_angle_deg(xs):
-    """Circular mean: 359.9 and 0.1 average to 0, not 180."""
-    xs = list(xs)
-    s = sum(math.sin(math.radians(x)) for x in xs)
-    c = sum(math.cos(math.radians(x)) for x in xs)
-    return math.degrees(math.atan2(s, c)) % 360.0 if xs else float("nan")
-
-
-def angle_diff_deg(a, b):
-    return (a - b + 180.0) % 360.0 - 180.0
 
 
 def truth_between(rows, t0, t1, key):

@@ -1,6 +1,6 @@
 # Serial input (gateway/serial) and the compass simulator (tools/compass-sim). All host tests:
 # pseudo-terminals work without CAN. docs/serial-input.md gives the ctest -R line for all of them.
-# (No LABELS: cgw_add_unit_test currently splits "unit;<label>" into separate properties.)
+# (cgw_add_unit_test labels every case `unit`; select these with ctest -R.)
 cgw_add_unit_test(serial_parsers_test
   SOURCES parsers_test.cpp golden_file.cpp
   LIBS cgw::serial)
