@@ -161,10 +161,19 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   // --- inputs ------------------------------------------------------------------------------
   void on_sample(const serial::CompassSample& s) {
+    // A device that sends both attitude and field sentences (an HMR3000 with HPR and XDR on):
+    // while field samples flow, they alone drive the outputs and the session, so the heading
+    // does not alternate between the device's own and ours, and the sensor does not look
+    // attitude-only between two field sentences.
+    const SensorOutput kind = output_of(s);
+    if (kind == SensorOutput::field) last_field_sample_ = s.arrival;
+    if (kind == SensorOutput::attitude_only && last_field_sample_ &&
+        s.arrival - *last_field_sample_ < kFieldPreferenceWindow) {
+      return;
+    }
     const CarrierOutputs out = processor_.process(s);
     device_alarm_ = out.device_alarm;
     outputs_.update(out);
-    const SensorOutput kind = output_of(s);
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
       sensor_output_ = kind;
       run_session(SensorOutputChanged{kind});
@@ -182,7 +191,10 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     } else {
       log_->info("serial: {} {}", config_.serial.device, serial::to_string(c.state));
     }
-    if (c.state == serial::LinkState::disconnected) sensor_output_ = SensorOutput::unknown;
+    if (c.state == serial::LinkState::disconnected) {
+      sensor_output_ = SensorOutput::unknown;
+      last_field_sample_.reset();
+    }
     run_session(SensorStateChanged{sensor_state(link_, false)});
   }
 
@@ -434,6 +446,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   serial::LinkState link_ = serial::LinkState::disconnected;
   bool device_alarm_ = false;
   SensorOutput sensor_output_ = SensorOutput::unknown;
+  static constexpr Clock::duration kFieldPreferenceWindow = std::chrono::seconds(2);
+  std::optional<Clock::time_point> last_field_sample_;
   can::BusState bus_state_ = can::BusState::active;
   LoadProblem calibration_file_problem_ = LoadProblem::missing;
   std::uint64_t commands_rejected_ = 0;
