@@ -13,8 +13,7 @@ cgw_add_unit_test(can_unit_tests
     signal_codec_test.cpp
     transport_core_test.cpp
     tx_queue_test.cpp
-  LIBS cgw::can
-  LABELS can)
+  LIBS cgw::can)
 
 # Real sockets on vcan0: filters, timestamps, error frames, ENOBUFS (sch_plug qdisc), interface
 # down/up and delete/recreate while a sender runs.
