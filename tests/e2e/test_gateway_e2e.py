@@ -4,10 +4,16 @@ Run inside tools/vcan-run (CTest does that: label vcan). Each test class is one 
 (selected with its name as argument), so CTest can run them in parallel UML instances.
 """
 
+import errno
+import json
 import math
 import os
+import shutil
 import signal
+import stat
+import subprocess
 import sys
+import tempfile
 import time
 import unittest
 
@@ -298,6 +304,83 @@ class E2eCommandsAndPersistence(unittest.TestCase):
         _, r = self.status(c)
         self.assertEqual(r.named["Active"], "Yes")
         self.assertAlmostEqual(r["Alpha"], alpha_a, delta=0.002)
+        self._ok = True
+
+
+class E2eShutdown(unittest.TestCase):
+    """SIGTERM while a commit's durable write is in flight: the write completes, its
+    CalibrationStatus Committed goes out, the gateway exits 0, and a restart loads the file.
+
+    The write is held deterministically, without any test hook in the gateway: the calibration
+    file is a FIFO, so the commit's read of the current file blocks in open(2) until the test
+    opens the FIFO's other end. The FIFO lives on the tmpfs /dev/shm (under User-Mode Linux,
+    a FIFO on hostfs would block the whole UML kernel on the host side)."""
+
+    def setUp(self):
+        self.env = Env()
+        self._ok = False
+        self.shm = tempfile.mkdtemp(prefix="cgw-e2e-shutdown-", dir="/dev/shm")
+
+    def tearDown(self):
+        self.env.close(keep_on_failure=not self._ok)
+        shutil.rmtree(self.shm, ignore_errors=True)
+
+    def open_fifo_writer(self, path, timeout_s):
+        """Open the FIFO's write end without blocking; ENXIO means nobody reads it yet."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            try:
+                return os.open(path, os.O_WRONLY | os.O_NONBLOCK)
+            except OSError as e:
+                if e.errno != errno.ENXIO or time.monotonic() > deadline:
+                    raise
+                time.sleep(0.05)
+
+    def test_sigterm_during_commit_completes_the_commit(self):
+        env = self.env
+        env.calibration_file = os.path.join(self.shm, "calibration.json")
+        sim = env.sim(field_sim_args("hold 0 4; rotate 360 16; hold 0 300"))
+        gw = env.gateway(sim.link, ["--protocol", "hmr3000"])
+        c = env.client
+        self.assertIsNotNone(wait_heading(c, 10))
+        statuses, _ = run_calibration(self, c)
+        self.assertEqual(statuses[-1].named["State"], "Ready")
+
+        os.mkfifo(env.calibration_file)
+        # The ack is sent in the same handler that starts the write (docs/can-protocol.md:
+        # ack first), so once it is on the bus the commit is in flight; the write cannot
+        # finish before the FIFO is opened below.
+        self.assertEqual(c.command("CommitCalibration"), "Ok")
+        gw.proc.send_signal(signal.SIGTERM)
+        deadline = time.monotonic() + 10
+        while "waiting for the calibration write" not in gw.log_text():
+            self.assertLess(time.monotonic(), deadline, "shutdown did not wait for the write")
+            time.sleep(0.1)
+        early = c.collect(1.0, {"CalibrationStatus"})
+        self.assertIsNone(gw.proc.poll(), "the gateway exited with the commit in flight")
+        self.assertFalse([s for s in early if s.named.get("State") == "Committed"])
+
+        # Release the write: the store's read of the "current file" finds no regular file and
+        # carries on; the new calibration replaces the FIFO atomically.
+        os.close(self.open_fifo_writer(env.calibration_file, 5))
+        committed = c.wait_for(lambda d: d.name == "CalibrationStatus"
+                               and d.named["State"] == "Committed", 10)
+        self.assertIsNotNone(committed, "no CalibrationStatus Committed after the signal")
+        try:
+            rc = gw.proc.wait(10)
+        except subprocess.TimeoutExpired:
+            self.fail("the gateway did not exit after the write completed")
+        self.assertEqual(rc, 0)
+        self.assertIn("compass-gateway: stopped", gw.log_text())
+        self.assertTrue(stat.S_ISREG(os.stat(env.calibration_file).st_mode))
+        with open(env.calibration_file) as f:
+            self.assertEqual(json.load(f)["format"], "compass-gateway-calibration")
+
+        c.collect(0.5)  # drain what the first gateway sent
+        env.gateway(sim.link, ["--protocol", "hmr3000"], name="gateway2")
+        h = wait_heading(c, 10)
+        self.assertIsNotNone(h)
+        self.assertEqual(h.named["Compensated"], "Yes", "the committed file did not load")
         self._ok = True
 
 
