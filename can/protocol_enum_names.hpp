@@ -119,6 +119,12 @@ constexpr std::string_view wire_name(Reason v) noexcept {
       return "AttitudeOnlySensor";
     case Reason::storage_failed:
       return "StorageFailed";
+    case Reason::not_converged:
+      return "NotConverged";
+    case Reason::accel_disagrees:
+      return "AccelDisagrees";
+    case Reason::non_finite_input:
+      return "NonFiniteInput";
   }
   return {};
 }

@@ -52,7 +52,8 @@ enum class SensorState : std::uint8_t {
 enum class Quality : std::uint8_t { good = 0, poor = 1, rejected = 2 };
 
 // CalibrationStatus.Reason: the first (most important) calib reason code of a failed or poor
-// calibration; names match calib's reason codes.
+// calibration; names match calib's reason codes. Values are wire values: append new ones,
+// never renumber (logs and service tools decode old frames with the new DBC).
 enum class Reason : std::uint8_t {
   none = 0,
   too_few_samples = 1,
@@ -64,6 +65,9 @@ enum class Reason : std::uint8_t {
   sensor_lost = 7,           // the sensor disconnected during collection
   attitude_only_sensor = 8,  // sensor sends attitude only and may not be switched to field mode
   storage_failed = 9,        // the durable write of a commit failed
+  not_converged = 10,        // paper method: the iteration did not converge
+  accel_disagrees = 11,      // accelerometer and magnetic estimates of the tilt disagree
+  non_finite_input = 12,     // some samples had NaN/inf components and were ignored
 };
 
 // CompassHeading.HeadingReference: which north the Heading signal is measured from.

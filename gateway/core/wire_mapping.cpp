@@ -14,7 +14,8 @@ can::Quality to_wire(calib::Quality q) noexcept {
   return can::Quality::rejected;
 }
 
-std::optional<can::Reason> to_wire(calib::Reason r) noexcept {
+can::Reason to_wire(calib::Reason r) noexcept {
+  // No default: -Wswitch (an error here) flags a calib code added without a wire value.
   switch (r) {
     case calib::Reason::too_few_samples:
       return can::Reason::too_few_samples;
@@ -26,21 +27,20 @@ std::optional<can::Reason> to_wire(calib::Reason r) noexcept {
       return can::Reason::not_planar;
     case calib::Reason::angles_out_of_range:
       return can::Reason::angles_out_of_range;
-    // No wire value in can/protocol_enums.hpp for these (yet): they are skipped in favour of
-    // the next reason of the list.
     case calib::Reason::not_converged:
+      return can::Reason::not_converged;
     case calib::Reason::accel_disagrees:
+      return can::Reason::accel_disagrees;
     case calib::Reason::non_finite_input:
-      return std::nullopt;
+      return can::Reason::non_finite_input;
   }
-  return std::nullopt;
+  // Only a value outside calib's enumerators (memory corruption) gets here; None rather than
+  // another code's name.
+  return can::Reason::none;
 }
 
 can::Reason first_wire_reason(std::span<const calib::Reason> reasons) noexcept {
-  for (calib::Reason r : reasons) {
-    if (auto w = to_wire(r)) return *w;
-  }
-  return can::Reason::none;
+  return reasons.empty() ? can::Reason::none : to_wire(reasons.front());
 }
 
 }  // namespace cgw::gateway

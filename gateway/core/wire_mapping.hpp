@@ -1,10 +1,11 @@
 // calib's verdict and reason codes onto the wire enums of the native CAN protocol
 // (can/protocol_enums.hpp). The two lists are matched by name ("too_few_samples" <->
-// TooFewSamples); a unit test checks that every wire value whose name matches a calib code is
-// the one chosen here, so a code added on either side cannot be silently mis-mapped.
+// TooFewSamples) and the mapping is total: every calib code has its own wire value. A unit test
+// iterates all calib codes and checks that each maps to the wire value of its name and that no
+// two share one, so a code added to calib without a wire value fails the build (-Wswitch) and
+// the test.
 #pragma once
 
-#include <optional>
 #include <span>
 
 #include "calib/quality.hpp"
@@ -15,11 +16,9 @@ namespace cgw::gateway {
 
 can::Quality to_wire(calib::Quality q) noexcept;
 
-// Empty for calib codes that have no wire value (yet).
-std::optional<can::Reason> to_wire(calib::Reason r) noexcept;
+can::Reason to_wire(calib::Reason r) noexcept;
 
-// The first of `reasons` (calib lists the most important first) that has a wire value; none
-// when there is no such reason.
+// The first of `reasons` (calib lists the most important first); None when the list is empty.
 can::Reason first_wire_reason(std::span<const calib::Reason> reasons) noexcept;
 
 }  // namespace cgw::gateway

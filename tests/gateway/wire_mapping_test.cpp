@@ -1,8 +1,11 @@
-// calib's codes onto the wire enums, by name: every wire Reason whose name is the CamelCase of
-// a calib code must be the value to_wire() picks, so a code added on either side is caught.
+// calib's codes onto the wire enums, by name: every calib code (all of them, iterated) must map
+// to the wire Reason named as its CamelCase, and no two to the same one, so a calib code added
+// without a wire value is caught.
 #include "gateway/core/wire_mapping.hpp"
 
 #include <cctype>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,9 +41,9 @@ std::vector<calib::Reason> all_calib_reasons() {
   return out;
 }
 
-TEST(WireMapping, EveryCalibReasonWithAWireNameMapsToIt) {
+TEST(WireMapping, EveryCalibReasonMapsToTheWireValueOfItsName) {
   const auto reasons = all_calib_reasons();
-  ASSERT_GE(reasons.size(), 5u);
+  ASSERT_GE(reasons.size(), 8u);
   for (calib::Reason r : reasons) {
     const std::string name = camel(calib::to_string(r));
     std::optional<can::Reason> wire_of_same_name;
@@ -49,16 +52,30 @@ TEST(WireMapping, EveryCalibReasonWithAWireNameMapsToIt) {
         wire_of_same_name = static_cast<can::Reason>(raw);
       }
     }
-    EXPECT_EQ(to_wire(r), wire_of_same_name) << calib::to_string(r);
+    ASSERT_TRUE(wire_of_same_name.has_value())
+        << calib::to_string(r) << ": no wire Reason named " << name << " in can/protocol_enums.hpp";
+    EXPECT_EQ(to_wire(r), *wire_of_same_name) << calib::to_string(r);
   }
 }
 
-TEST(WireMapping, TheIssuesReasonCodesAllHaveWireValues) {
-  for (calib::Reason r : {calib::Reason::too_few_samples, calib::Reason::insufficient_coverage,
-                          calib::Reason::field_nearly_parallel_to_axis, calib::Reason::not_planar,
-                          calib::Reason::angles_out_of_range}) {
-    EXPECT_TRUE(to_wire(r).has_value()) << calib::to_string(r);
+TEST(WireMapping, CalibReasonsMapToDistinctWireReasons) {
+  std::map<can::Reason, calib::Reason> seen;
+  for (calib::Reason r : all_calib_reasons()) {
+    const can::Reason w = to_wire(r);
+    EXPECT_NE(w, can::Reason::none) << calib::to_string(r);
+    const auto [it, fresh] = seen.emplace(w, r);
+    EXPECT_TRUE(fresh) << calib::to_string(r) << " and " << calib::to_string(it->second)
+                       << " share the wire value " << can::wire_name(w);
   }
+}
+
+TEST(WireMapping, TheWireValuesOfCalibReasonsNeverMove) {
+  // Frames in logs are decoded with the current DBC: a renumbering would misreport them.
+  EXPECT_EQ(static_cast<int>(to_wire(calib::Reason::too_few_samples)), 1);
+  EXPECT_EQ(static_cast<int>(to_wire(calib::Reason::angles_out_of_range)), 5);
+  EXPECT_EQ(static_cast<int>(to_wire(calib::Reason::not_converged)), 10);
+  EXPECT_EQ(static_cast<int>(to_wire(calib::Reason::accel_disagrees)), 11);
+  EXPECT_EQ(static_cast<int>(to_wire(calib::Reason::non_finite_input)), 12);
 }
 
 TEST(WireMapping, QualityByName) {
@@ -67,17 +84,12 @@ TEST(WireMapping, QualityByName) {
   }
 }
 
-TEST(WireMapping, FirstWireReasonSkipsCodesWithoutAWireValue) {
+TEST(WireMapping, FirstWireReasonIsTheFirstCalibReason) {
   const std::vector<calib::Reason> none;
   EXPECT_EQ(first_wire_reason(none), can::Reason::none);
-  const std::vector<calib::Reason> list{calib::Reason::angles_out_of_range,
-                                        calib::Reason::not_planar};
-  EXPECT_EQ(first_wire_reason(list), can::Reason::angles_out_of_range);
-  // Whatever calib codes lack a wire value are skipped in favour of the next one.
   for (calib::Reason r : all_calib_reasons()) {
-    if (to_wire(r)) continue;
     const std::vector<calib::Reason> l{r, calib::Reason::insufficient_coverage};
-    EXPECT_EQ(first_wire_reason(l), can::Reason::insufficient_coverage) << calib::to_string(r);
+    EXPECT_EQ(first_wire_reason(l), to_wire(r)) << calib::to_string(r);
   }
 }
 

@@ -42,6 +42,11 @@ CASES = [
     ("CalibrationStatus", dict(State=4, Progress=NA, CoverageDeg=NA, Samples=NA, Reason=2)),
     ("CalibrationStatus", dict(State=5, Progress="100", CoverageDeg="360", Samples=65534,
                                Reason=0)),
+    # Reason values appended after 9 (calib's not_converged and non_finite_input).
+    ("CalibrationStatus", dict(State=3, Progress="100", CoverageDeg="360", Samples=400,
+                               Reason=10)),
+    ("CalibrationStatus", dict(State=4, Progress="12.5", CoverageDeg="45", Samples=60,
+                               Reason=12)),
     ("CalibrationResult", dict(Alpha="5", Beta="-10", SigmaAlpha="0.0075", SigmaBeta="0.008",
                                Quality=0, Active=1)),
     ("CalibrationResult", dict(Alpha="-32.768", Beta="32.766", SigmaAlpha="4.095",
