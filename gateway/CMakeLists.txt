@@ -7,6 +7,7 @@ add_subdirectory(core)
 
 add_library(cgw_gateway STATIC
   output_messages.cpp
+  reader_settings.cpp
   sample_processor.cpp
   tx_schedule.cpp
   gateway_app.cpp

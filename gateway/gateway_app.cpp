@@ -19,6 +19,7 @@
 #include "gateway/core/calibration_store.hpp"
 #include "gateway/core/settings_from_config.hpp"
 #include "gateway/output_messages.hpp"
+#include "gateway/reader_settings.hpp"
 #include "gateway/sample_processor.hpp"
 #include "gateway/serial/serial_reader.hpp"
 #include "gateway/tx_schedule.hpp"
@@ -33,25 +34,6 @@ using Clock = serial::Clock;
 Clock::duration period_of(double hz) {
   if (!(hz > 0.0)) return Clock::duration::zero();
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
-
-serial::ReaderConfig reader_config(const GatewayConfig& c) {
-  serial::ReaderConfig r;
-  r.device_path = c.serial.device;
-  r.baud_rate = static_cast<unsigned>(c.serial.baud);
-  r.parser.protocol = c.serial.protocol;
-  r.parser.hmr3300.tilt_order = c.serial.pitch_roll_order;
-  if (c.serial.magnetometer_scale_uT) {
-    r.parser.hmr3300.field_uT_per_count = *c.serial.magnetometer_scale_uT;
-    r.parser.nmea.xdr_field_uT_per_unit = *c.serial.magnetometer_scale_uT;
-    r.parser.nmea.ccd_field_uT_per_unit = *c.serial.magnetometer_scale_uT;
-    r.parser.os5000.field_uT_per_unit = *c.serial.magnetometer_scale_uT;
-  }
-  r.parser.nmea.require_checksum = !c.serial.accept_missing_checksum;
-  r.parser.os5000.require_checksum = !c.serial.accept_missing_checksum;
-  r.parser.nmea.accept_hmr3000_replies = c.serial.protocol == serial::Protocol::hmr3000;
-  r.timing.no_data_timeout = c.serial.no_data_timeout;
-  return r;
 }
 
 std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {

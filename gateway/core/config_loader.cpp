@@ -14,7 +14,9 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -32,9 +34,10 @@ namespace cgw::gateway {
 namespace {
 
 // A value as a source delivers it, before the key's own checks.
-using Value = std::variant<std::int64_t, double, bool, std::string>;
+using Value = std::variant<std::int64_t, double, bool, std::string, std::vector<std::string>>;
 
-enum class Kind { integer, number, boolean, text };
+// text_list: a TOML array of strings; on the command line a repeatable flag.
+enum class Kind { integer, number, boolean, text, text_list };
 
 using Setter = std::function<std::optional<std::string>(GatewayConfig&, const Value&)>;
 using Shower = std::function<std::string(const GatewayConfig&)>;
@@ -48,6 +51,11 @@ struct KeySpec {
   Setter set;
   Shower show;
 };
+
+std::string hex_byte(unsigned char b) {
+  constexpr std::string_view digits = "0123456789ABCDEF";
+  return {digits[b >> 4], digits[b & 0x0F]};
+}
 
 std::string format_number(double v) {
   std::array<char, 64> buf{};
@@ -159,6 +167,67 @@ KeySpec text_key(std::string key, std::string flag, std::string desc, Access acc
   return s;
 }
 
+// A command-line value in quotes with control and non-ASCII bytes escaped, so that an error
+// message about a stray CR or tab shows it instead of performing it.
+std::string quoted_escaped(std::string_view t) {
+  std::string out = "\"";
+  for (char ch : t) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '\t') {
+      out += "\\t";
+    } else if (ch == '\r') {
+      out += "\\r";
+    } else if (ch == '\n') {
+      out += "\\n";
+    } else if (u < 0x20 || u > 0x7E) {
+      out += "\\x" + hex_byte(u);
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
+}
+
+// TOML array syntax, for --help and messages (the commands are printable ASCII).
+std::string toml_string_list(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (const auto& t : items) {
+    if (out.size() > 1) out += ", ";
+    out += '"';
+    for (char ch : t) {
+      if (ch == '"' || ch == '\\') out += '\\';
+      out += ch;
+    }
+    out += '"';
+  }
+  return out + "]";
+}
+
+// The command lines of serial.init_commands: what the device's command parser takes, and no
+// line end (the reader appends CR LF, the line end both Honeywell compasses expect).
+std::optional<std::string> check_init_commands(const std::vector<std::string>& commands) {
+  if (commands.size() > kMaxInitCommands) {
+    return "more than " + std::to_string(kMaxInitCommands) + " commands";
+  }
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const std::string& c = commands[i];
+    const std::string which = "command " + std::to_string(i + 1);
+    if (c.empty()) return which + " is empty";
+    if (c.size() > kMaxInitCommandBytes) {
+      return which + " is longer than " + std::to_string(kMaxInitCommandBytes) + " bytes";
+    }
+    const auto bad = std::find_if(c.begin(), c.end(), [](char ch) {
+      const auto u = static_cast<unsigned char>(ch);
+      return u < 0x20 || u > 0x7E;
+    });
+    if (bad != c.end()) {
+      return which + " contains a byte that is not printable ASCII (0x" +
+             hex_byte(static_cast<unsigned char>(*bad)) + "); line ends are added by the gateway";
+    }
+  }
+  return std::nullopt;
+}
+
 constexpr std::array kBaudRates{2400, 4800, 9600, 19200, 38400, 57600, 115200};
 
 std::string baud_choices() {
@@ -257,6 +326,24 @@ std::vector<KeySpec> make_specs() {
       "serial.sensor_id", "--sensor-id",
       "Identity of the compass stored with its calibration (empty: the serial device path)",
       [](auto& c) -> auto& { return c.serial.sensor_id; }, 255, true));
+  {
+    KeySpec s{"serial.init_commands",
+              "--init-command",
+              Kind::text_list,
+              "TEXT",
+              "Command line sent to the compass after every (re)connect, CR LF appended; "
+              "repeat the flag for several, in order; --init-command \"\" sends none",
+              {},
+              {}};
+    s.set = [](C& c, const Value& v) -> std::optional<std::string> {
+      const auto& commands = std::get<std::vector<std::string>>(v);
+      if (auto why = check_init_commands(commands)) return why;
+      c.serial.init_commands = commands;
+      return std::nullopt;
+    };
+    s.show = [](const C& c) { return toml_string_list(c.serial.init_commands); };
+    k.push_back(std::move(s));
+  }
 
   // [can]
   k.push_back(text_key(
@@ -424,6 +511,8 @@ std::string_view kind_noun(Kind k) {
       return "true or false";
     case Kind::text:
       return "a string";
+    case Kind::text_list:
+      return "an array of strings";
   }
   return "a value";
 }
@@ -444,6 +533,17 @@ std::optional<Value> from_toml(const toml::node& node, Kind k) {
     case Kind::text:
       if (auto v = node.value_exact<std::string>()) return Value{*v};
       return std::nullopt;
+    case Kind::text_list: {
+      const toml::array* a = node.as_array();
+      if (a == nullptr) return std::nullopt;
+      std::vector<std::string> items;
+      for (const toml::node& item : *a) {
+        auto v = item.value_exact<std::string>();
+        if (!v) return std::nullopt;
+        items.push_back(std::move(*v));
+      }
+      return Value{std::move(items)};
+    }
   }
   return std::nullopt;
 }
@@ -461,13 +561,22 @@ std::optional<Value> from_text(std::string_view text, Kind k) {
       return std::nullopt;
     case Kind::text:
       return Value{std::string(text)};
+    case Kind::text_list:
+      break;  // from_flag_values(): a list comes from every use of its flag
   }
   return std::nullopt;
 }
 
+// A repeatable flag's values as the list they give; one empty value is the empty list, so
+// that the command line can clear a list the file sets.
+Value from_flag_values(const std::vector<std::string>& values) {
+  if (values.size() == 1 && values.front().empty()) return Value{std::vector<std::string>{}};
+  return Value{values};
+}
+
 std::string node_text(const toml::node& node) {
   std::ostringstream os;
-  if (node.is_table() || node.is_array()) return node.is_table() ? "a table" : "an array";
+  if (node.is_table()) return "a table";
   node.visit([&os](const auto& n) { os << n; });
   return os.str();
 }
@@ -608,19 +717,31 @@ ConfigOutcome load_config(CLI::App& app, int argc, const char* const* argv) {
       "See docs/configuration.md.");
 
   const GatewayConfig defaults{};
-  // One text slot per key; CLI11 only stores the text, our parsers convert and check it so that
-  // the command line and the file accept exactly the same values.
-  std::vector<std::pair<const KeySpec*, std::unique_ptr<std::string>>> slots;
-  std::vector<CLI::Option*> options;
+  // One text slot per key (a list of texts for a list key); CLI11 only stores the text, our
+  // parsers convert and check it so that the command line and the file accept exactly the same
+  // values.
+  struct Slot {
+    const KeySpec* spec;
+    std::unique_ptr<std::string> text;
+    std::unique_ptr<std::vector<std::string>> texts;  // Kind::text_list
+    CLI::Option* option;
+  };
+  std::vector<Slot> slots;
   for (const auto& spec : specs()) {
-    auto slot = std::make_unique<std::string>();
+    Slot slot{&spec, nullptr, nullptr, nullptr};
+    const std::string help = spec.description + " [" + spec.key + "]";
+    if (spec.kind == Kind::text_list) {
+      slot.texts = std::make_unique<std::vector<std::string>>();
+      // One value per use of the flag: a command may contain spaces, never a separator.
+      slot.option = app.add_option(spec.flag, *slot.texts, help)->expected(1)->take_all();
+    } else {
+      slot.text = std::make_unique<std::string>();
+      slot.option = app.add_option(spec.flag, *slot.text, help);
+    }
+    slot.option->type_name(spec.type)->group(group_of(spec.key));
     const std::string default_text = spec.show(defaults);
-    CLI::Option* opt = app.add_option(spec.flag, *slot, spec.description + " [" + spec.key + "]")
-                           ->type_name(spec.type)
-                           ->group(group_of(spec.key));
-    if (!default_text.empty()) opt->default_str(default_text);
-    options.push_back(opt);
-    slots.emplace_back(&spec, std::move(slot));
+    if (!default_text.empty()) slot.option->default_str(default_text);
+    slots.push_back(std::move(slot));
   }
 
   try {
@@ -640,12 +761,20 @@ ConfigOutcome load_config(CLI::App& app, int argc, const char* const* argv) {
   Origins origins;
   if (!config_file.empty()) apply_file(config_file, cfg, origins, errors);
 
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (options[i]->count() == 0) continue;
-    const KeySpec& spec = *slots[i].first;
-    const std::string& text = *slots[i].second;
-    const std::string where = spec.flag + " " + text + " (" + spec.key + ")";
-    const auto value = from_text(text, spec.kind);
+  for (const Slot& slot : slots) {
+    if (slot.option->count() == 0) continue;
+    const KeySpec& spec = *slot.spec;
+    std::optional<Value> value;
+    std::string where;
+    if (slot.texts) {
+      for (const auto& t : *slot.texts)
+        where += spec.flag + " " + quoted_escaped(t) + " ";
+      where += "(" + spec.key + ")";
+      value = from_flag_values(*slot.texts);
+    } else {
+      where = spec.flag + " " + *slot.text + " (" + spec.key + ")";
+      value = from_text(*slot.text, spec.kind);
+    }
     if (!value) {
       errors.push_back(where + ": expected " + std::string(kind_noun(spec.kind)));
       continue;

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "calib/estimator_options.hpp"
 #include "can/id_scheme.hpp"
@@ -37,6 +38,10 @@ enum class LogLevel : std::uint8_t { trace, debug, info, warn, error, critical, 
 // Limits of a calibration session, shared by the configuration checks and the session.
 inline constexpr std::int64_t kMaxCalibrationTimeoutS = 3600;
 inline constexpr std::uint32_t kMaxSessionSamples = 50000;
+// serial.init_commands: at most this many commands of at most this many bytes each; with the
+// CR LF the reader appends, a command is at most NMEA 0183's 82 characters.
+inline constexpr std::size_t kMaxInitCommands = 16;
+inline constexpr std::size_t kMaxInitCommandBytes = 80;
 
 struct SerialSettings {
   std::string device = "/dev/ttyUSB0";
@@ -50,6 +55,9 @@ struct SerialSettings {
   bool accept_missing_checksum = false;  // NMEA sentences without *hh
   // Identity of the physical compass recorded in the calibration file; empty: the device path.
   std::string sensor_id;
+  // Command lines sent to the device after every (re)connect, in order, each with CR LF
+  // appended (serial::ReaderConfig::init_sequence). Printable ASCII, see kMaxInitCommands.
+  std::vector<std::string> init_commands;
 
   friend bool operator==(const SerialSettings&, const SerialSettings&) = default;
 };

@@ -211,6 +211,10 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "yes",
       "--sensor-id",
       "SN1234",
+      "--init-command",
+      "*S",
+      "--init-command",
+      "#FA0.3=1*26",
       "--can",
       "vcan1",
       "--node-id",
@@ -269,6 +273,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.serial.no_data_timeout = std::chrono::milliseconds(2500);
   e.serial.accept_missing_checksum = true;
   e.serial.sensor_id = "SN1234";
+  e.serial.init_commands = {"*S", "#FA0.3=1*26"};
   e.can.interface = "vcan1";
   e.can.node_id = 5;
   e.can.base_id = 0x600;
@@ -290,7 +295,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.log.level = LogLevel::debug;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 32u);
+  EXPECT_EQ(config_keys().size(), 33u);
 }
 
 struct BadValue {
@@ -444,6 +449,57 @@ TEST(ConfigNames, RoundTrip) {
   }
   EXPECT_FALSE(enum_from_name<LogLevel>("INFO").has_value());  // names are exact
   EXPECT_EQ(name_choices<CompensationMethod>(), "exact|small-angle");
+}
+
+TEST(ConfigLoader, InitCommandsAreAListInTheFileAndARepeatedFlag) {
+  EXPECT_TRUE(GatewayConfig{}.serial.init_commands.empty()) << "nothing is sent by default";
+  TomlFile f(R"(
+[serial]
+init_commands = ["*S", "#BA=19200", "*S"]
+)");
+  EXPECT_EQ(expect_config(run({"--config", f.path()})).serial.init_commands,
+            (std::vector<std::string>{"*S", "#BA=19200", "*S"}));
+  // The command line replaces the file's list as a whole, in the order of the flags ...
+  EXPECT_EQ(expect_config(run({"--config", f.path(), "--init-command", "*Q", "--init-command",
+                               "#FA0.3=1*26"}))
+                .serial.init_commands,
+            (std::vector<std::string>{"*Q", "#FA0.3=1*26"}));
+  // ... and one empty value clears it.
+  EXPECT_TRUE(expect_config(run({"--config", f.path(), "--init-command", ""}))
+                  .serial.init_commands.empty());
+  TomlFile empty("[serial]\ninit_commands = []\n");
+  EXPECT_TRUE(expect_config(run({"--config", empty.path()})).serial.init_commands.empty());
+}
+
+TEST(ConfigLoader, InitCommandsMustBeShortPrintableAsciiLines) {
+  struct Case {
+    std::string toml_value;
+    std::string reason;
+  };
+  const std::string too_long(kMaxInitCommandBytes + 1, 'A');
+  std::string too_many = "[";
+  for (std::size_t i = 0; i <= kMaxInitCommands; ++i)
+    too_many += std::string(i ? ", " : "") + "\"*S\"";
+  too_many += "]";
+  const std::vector<Case> cases{
+      {R"(["*S\r\n"])", "command 1 contains a byte that is not printable ASCII (0x0D)"},
+      {R"(["*S", "*H\u00e9"])", "command 2 contains a byte that is not printable ASCII (0xC3)"},
+      {R"(["*S", ""])", "command 2 is empty"},
+      {"[\"" + too_long + "\"]", "command 1 is longer than 80 bytes"},
+      {too_many, "more than 16 commands"},
+      {R"("*S")", "expected an array of strings"},
+      {R"(["*S", 5])", "expected an array of strings"},
+  };
+  for (const Case& c : cases) {
+    TomlFile f("[serial]\ninit_commands = " + c.toml_value + "\n");
+    const std::string msg = expect_error(run({"--config", f.path()}));
+    EXPECT_THAT(msg, HasSubstr(f.path() + ":2:17: serial.init_commands = ")) << c.toml_value;
+    EXPECT_THAT(msg, HasSubstr(c.reason)) << c.toml_value;
+  }
+  const std::string cli = expect_error(run({"--init-command", "*S", "--init-command", "\t*M"}));
+  EXPECT_THAT(cli, HasSubstr("--init-command \"*S\" --init-command \"\\t*M\" "
+                             "(serial.init_commands): command 2 contains a byte that is not "
+                             "printable ASCII (0x09)"));
 }
 
 TEST(ConfigLoader, ExitStatusForErrorsIsTwo) {

@@ -1,4 +1,6 @@
-# The gateway's pure pipeline stages (no I/O): sample processor, output messages, TX schedule.
+# The gateway's pure pipeline stages (no I/O): sample processor, output messages, TX schedule;
+# and the [serial] settings as the reader gets them (one pty test, host only).
 cgw_add_unit_test(pipeline_test
   SOURCES sample_processor_test.cpp output_messages_test.cpp tx_schedule_test.cpp
-  LIBS cgw::gateway)
+          reader_settings_test.cpp ${PROJECT_SOURCE_DIR}/tests/serial/test_pty.cpp
+  LIBS cgw::gateway util)
