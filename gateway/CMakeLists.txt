@@ -9,6 +9,7 @@ add_library(cgw_gateway STATIC
   output_messages.cpp
   reader_settings.cpp
   sample_processor.cpp
+  sensor_mode_keeper.cpp
   tx_schedule.cpp
   gateway_app.cpp
 )

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -21,6 +22,7 @@
 #include "gateway/output_messages.hpp"
 #include "gateway/reader_settings.hpp"
 #include "gateway/sample_processor.hpp"
+#include "gateway/sensor_mode_keeper.hpp"
 #include "gateway/serial/serial_reader.hpp"
 #include "gateway/tx_schedule.hpp"
 
@@ -148,6 +150,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     // does not alternate between the device's own and ours, and the sensor does not look
     // attitude-only between two field sentences.
     const SensorOutput kind = output_of(s);
+    if (auto w = mode_keeper_.on_sample(kind)) write_mode(*w);
     if (kind == SensorOutput::field) last_field_sample_ = s.arrival;
     if (kind == SensorOutput::attitude_only && last_field_sample_ &&
         s.arrival - *last_field_sample_ < kFieldPreferenceWindow) {
@@ -173,6 +176,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     } else {
       log_->info("serial: {} {}", config_.serial.device, serial::to_string(c.state));
     }
+    mode_keeper_.on_link(c.state);  // before the session, which may want a switch back now
     if (c.state == serial::LinkState::disconnected) {
       sensor_output_ = SensorOutput::unknown;
       last_field_sample_.reset();
@@ -318,11 +322,32 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   void do_action(const SwitchSensorMode& a) {
+    if (auto w = mode_keeper_.want(a.to)) {
+      write_mode(*w);
+    } else {
+      log_->info("serial: the compass is to be switched to {} once it streams again",
+                 a.to == SensorMode::field ? "*M" : "*H");
+    }
+  }
+
+  void write_mode(const SensorModeKeeper::Write& w) {
     // HMR3300: most commands need streaming stopped; *S toggles it (docs/serial-input.md).
-    const char* mode = a.to == SensorMode::field ? "*M" : "*H";
-    log_->info("serial: switching the compass to {} for the calibration", mode);
-    for (const char* cmd : {"*S", mode, "*S"})
-      reader_->send_command(cmd);
+    const char* mode = w.mode == SensorMode::field ? "*M" : "*H";
+    log_->info("serial: switching the compass to {} ({})", mode,
+               w.mode == SensorMode::field ? "for the calibration" : "after the calibration");
+    auto failed = std::make_shared<bool>(false);
+    auto self = shared_from_this();
+    reader_->send_command("*S", [failed](bool ok) { *failed = *failed || !ok; });
+    reader_->send_command(mode, [failed](bool ok) { *failed = *failed || !ok; });
+    reader_->send_command("*S", [self, failed, ticket = w.ticket](bool ok) {
+      const bool written = ok && !*failed;
+      if (self->stopped_) return;
+      if (!written) {
+        self->log_->warn(
+            "serial: the mode switch was not written; owed until the compass streams again");
+      }
+      if (auto next = self->mode_keeper_.on_written(ticket, written)) self->write_mode(*next);
+    });
   }
 
   void do_action(const ApplyDeclination& a) { processor_.set_declination(a.declination_deg); }
@@ -428,6 +453,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   serial::LinkState link_ = serial::LinkState::disconnected;
   bool device_alarm_ = false;
   SensorOutput sensor_output_ = SensorOutput::unknown;
+  SensorModeKeeper mode_keeper_;
   static constexpr Clock::duration kFieldPreferenceWindow = std::chrono::seconds(2);
   std::optional<Clock::time_point> last_field_sample_;
   can::BusState bus_state_ = can::BusState::active;

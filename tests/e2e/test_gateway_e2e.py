@@ -194,6 +194,57 @@ class E2eHmr3300ModeSwitch(unittest.TestCase):
         self._ok = True
 
 
+class E2eHmr3300Reconnect(unittest.TestCase):
+    """The compass disconnects during a session that switched it to *M: the session fails
+    (SensorLost) while the port is closed, so the switch back to *H cannot be written then; it
+    is written once the compass streams again, exactly once (each switch is an NVM write)."""
+
+    def setUp(self):
+        self.env = Env()
+        self._ok = False
+
+    def tearDown(self):
+        self.env.close(keep_on_failure=not self._ok)
+
+    def nvm_writes(self, sim):
+        with open(sim.log.name) as f:
+            return [line.strip() for line in f if "NVM write" in line]
+
+    def test_switch_back_owed_over_a_disconnect_is_written_after_the_reconnect(self):
+        env = self.env
+        # Simulated time starts when the gateway opens the pty. The second disconnect shows
+        # that nothing more is written once the switch back is done.
+        sim = env.sim(["--protocol", "hmr3300", "--mode", "H", "--rate", "10", "--seed", "5",
+                       "--script", "hold 0 4; rotate 360 60; hold 0 300",
+                       "--disconnect-after", "9", "--disconnect-after", "20",
+                       "--disconnect-pause", "2"] + FIELD)
+        gw = env.gateway(sim.link, ["--protocol", "hmr3300"])
+        c = env.client
+        self.assertIsNotNone(wait_heading(c, 10))
+        self.assertEqual(c.command("StartCalibration", 120), "Ok")
+        failed = c.wait_for(lambda d: d.name == "CalibrationStatus"
+                            and d.named["State"] == "Failed", 20)
+        self.assertIsNotNone(failed, "the disconnect did not end the session")
+        self.assertEqual(failed.named["Reason"], "SensorLost")
+        self.assertEqual(self.nvm_writes(sim), ["compass-sim: *M: mode magnetometer (NVM write #1)"])
+
+        deadline = time.monotonic() + 15
+        while len(self.nvm_writes(sim)) < 2 and time.monotonic() < deadline:
+            c.receive(0.2)
+        self.assertEqual(self.nvm_writes(sim)[1:], ["compass-sim: *H: mode heading (NVM write #2)"],
+                         "the switch back to *H was not written after the reconnect")
+        # Back in *H: attitude output again (no field), through the second disconnect too.
+        while time.monotonic() - sim.started < 26.0:
+            c.receive(0.2)
+        heads = [h for h in c.collect(2.0, {"CompassHeading", "CompassFieldRaw"})]
+        self.assertTrue(any(h.name == "CompassHeading" and h["Heading"] is not None
+                            for h in heads))
+        self.assertTrue(all(h["RawFieldX"] is None for h in heads if h.name == "CompassFieldRaw"))
+        self.assertEqual(len(self.nvm_writes(sim)), 2, self.nvm_writes(sim))
+        self.assertIn("once it streams again", gw.log_text())
+        self._ok = True
+
+
 class E2eCommandsAndPersistence(unittest.TestCase):
     """Restart loads the committed calibration; Revert restores the previous one; Abort and
     refused commands change nothing; every malformed/unauthorized command gets its Result."""
