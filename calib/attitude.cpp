@@ -8,27 +8,6 @@
 
 namespace cgw::calib {
 
-namespace {
-
-// The standard passive elementary rotations of the 3-2-1 sequence. R1 equals rotation_x of
-// misalignment.hpp; R2(theta) equals rotation_y(-theta) there (conventions.md writes Ry with
-// the paper's sign, which is the opposite of a nose-up pitch).
-Eigen::Matrix3d r2(double t) noexcept {
-  const double c = std::cos(t), s = std::sin(t);
-  Eigen::Matrix3d r;
-  r << c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c;
-  return r;
-}
-
-Eigen::Matrix3d r3(double t) noexcept {
-  const double c = std::cos(t), s = std::sin(t);
-  Eigen::Matrix3d r;
-  r << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0;
-  return r;
-}
-
-}  // namespace
-
 AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
   AttitudeDeg a;
   a.pitch_deg = rad_to_deg(std::atan2(-c(0, 2), std::sqrt(c(1, 2) * c(1, 2) + c(2, 2) * c(2, 2))));
@@ -38,7 +17,17 @@ AttitudeDeg attitude_from_body_from_nav(const Eigen::Matrix3d& c) noexcept {
 }
 
 Eigen::Matrix3d body_from_nav(double heading_rad, double pitch_rad, double roll_rad) noexcept {
-  return rotation_x(roll_rad) * r2(pitch_rad) * r3(heading_rad);
+  // R1(roll) R2(pitch) R3(heading) multiplied out: the attitude-input path runs this per sample,
+  // and the closed form costs a fraction of two generic 3x3 products (docs/PERFORMANCE.md).
+  const double ch = std::cos(heading_rad), sh = std::sin(heading_rad);
+  const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
+  const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);
+  const double sp_ch = sp * ch, sp_sh = sp * sh;
+  Eigen::Matrix3d c;
+  c << cp * ch, cp * sh, -sp,                               //
+      sr * sp_ch - cr * sh, sr * sp_sh + cr * ch, sr * cp,  //
+      cr * sp_ch + sr * sh, cr * sp_sh - sr * ch, cr * cp;
+  return c;
 }
 
 Eigen::Vector3d down_from_tilt(double pitch_rad, double roll_rad) noexcept {

@@ -66,6 +66,31 @@ TEST(Attitude, TiltCompensationHoldsOnAGridOfAttitudes) {
   }
 }
 
+// body_from_nav is written out in closed form for speed; it must equal the product of the
+// three elementary passive rotations R1(roll) R2(pitch) R3(heading) of docs/conventions.md.
+TEST(Attitude, ClosedFormEqualsTheProductOfElementaryRotations) {
+  const auto r2 = [](double t) {
+    Eigen::Matrix3d r;
+    r << std::cos(t), 0.0, -std::sin(t), 0.0, 1.0, 0.0, std::sin(t), 0.0, std::cos(t);
+    return r;
+  };
+  const auto r3 = [](double t) {
+    Eigen::Matrix3d r;
+    r << std::cos(t), std::sin(t), 0.0, -std::sin(t), std::cos(t), 0.0, 0.0, 0.0, 1.0;
+    return r;
+  };
+  for (double psi : {0.0, 29.5, 90.0, 181.0, 359.99}) {
+    for (double theta : {-89.0, -20.0, 0.0, 7.5, 60.0}) {
+      for (double phi : {-179.0, -45.0, 0.0, 12.0, 180.0}) {
+        const double h = deg_to_rad(psi), p = deg_to_rad(theta), r = deg_to_rad(phi);
+        const Eigen::Matrix3d product = rotation_x(r) * r2(p) * r3(h);
+        EXPECT_LT((body_from_nav(h, p, r) - product).cwiseAbs().maxCoeff(), 1e-15)
+            << psi << " " << theta << " " << phi;
+      }
+    }
+  }
+}
+
 TEST(Attitude, TrueHeadingAddsEastDeclinationAndWraps) {
   EXPECT_NEAR(true_heading_deg(350.0, 15.0), 5.0, 1e-12);
   EXPECT_NEAR(true_heading_deg(10.0, -15.0), 355.0, 1e-12);
