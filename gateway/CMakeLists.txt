@@ -6,6 +6,7 @@ add_subdirectory(serial)
 add_subdirectory(core)
 
 add_library(cgw_gateway STATIC
+  field_preference.cpp
   output_messages.cpp
   reader_settings.cpp
   sample_processor.cpp

@@ -19,6 +19,7 @@
 #include "gateway/core/calibration_session.hpp"
 #include "gateway/core/calibration_store.hpp"
 #include "gateway/core/settings_from_config.hpp"
+#include "gateway/field_preference.hpp"
 #include "gateway/output_messages.hpp"
 #include "gateway/reader_settings.hpp"
 #include "gateway/sample_processor.hpp"
@@ -145,17 +146,10 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   // --- inputs ------------------------------------------------------------------------------
   void on_sample(const serial::CompassSample& s) {
-    // A device that sends both attitude and field sentences (an HMR3000 with HPR and XDR on):
-    // while field samples flow, they alone drive the outputs and the session, so the heading
-    // does not alternate between the device's own and ours, and the sensor does not look
-    // attitude-only between two field sentences.
     const SensorOutput kind = output_of(s);
     if (auto w = mode_keeper_.on_sample(kind)) write_mode(*w);
-    if (kind == SensorOutput::field) last_field_sample_ = s.arrival;
-    if (kind == SensorOutput::attitude_only && last_field_sample_ &&
-        s.arrival - *last_field_sample_ < kFieldPreferenceWindow) {
-      return;
-    }
+    // Attitude and field sentences from one device (HMR3000 HPR + XDR): field wins.
+    if (!field_preference_.accept(kind, s.arrival)) return;
     const CarrierOutputs out = processor_.process(s);
     device_alarm_ = out.device_alarm;
     outputs_.update(out);
@@ -179,7 +173,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     mode_keeper_.on_link(c.state);  // before the session, which may want a switch back now
     if (c.state == serial::LinkState::disconnected) {
       sensor_output_ = SensorOutput::unknown;
-      last_field_sample_.reset();
+      field_preference_.reset();
     }
     run_session(SensorStateChanged{sensor_state(link_, false)});
   }
@@ -335,6 +329,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     const char* mode = w.mode == SensorMode::field ? "*M" : "*H";
     log_->info("serial: switching the compass to {} ({})", mode,
                w.mode == SensorMode::field ? "for the calibration" : "after the calibration");
+    // The gateway knows the field lines will stop: the attitude lines that follow are used at
+    // once instead of being held back by the field preference window.
+    if (w.mode == SensorMode::attitude) field_preference_.field_output_ending();
     auto failed = std::make_shared<bool>(false);
     auto self = shared_from_this();
     reader_->send_command("*S", [failed](bool ok) { *failed = *failed || !ok; });
@@ -454,8 +451,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   bool device_alarm_ = false;
   SensorOutput sensor_output_ = SensorOutput::unknown;
   SensorModeKeeper mode_keeper_;
-  static constexpr Clock::duration kFieldPreferenceWindow = std::chrono::seconds(2);
-  std::optional<Clock::time_point> last_field_sample_;
+  FieldPreference field_preference_;
   can::BusState bus_state_ = can::BusState::active;
   LoadProblem calibration_file_problem_ = LoadProblem::missing;
   std::uint64_t commands_rejected_ = 0;

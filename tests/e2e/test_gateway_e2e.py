@@ -228,11 +228,24 @@ class E2eHmr3300Reconnect(unittest.TestCase):
         self.assertEqual(failed.named["Reason"], "SensorLost")
         self.assertEqual(self.nvm_writes(sim), ["compass-sim: *M: mode magnetometer (NVM write #1)"])
 
+        frames = []
         deadline = time.monotonic() + 15
         while len(self.nvm_writes(sim)) < 2 and time.monotonic() < deadline:
-            c.receive(0.2)
+            frames += c.collect(0.2, {"CompassHeading"})
         self.assertEqual(self.nvm_writes(sim)[1:], ["compass-sim: *H: mode heading (NVM write #2)"],
                          "the switch back to *H was not written after the reconnect")
+        frames += c.collect(3.0, {"CompassHeading"})
+        # The gateway wrote *H itself, so the heading lines that follow the last *M line are
+        # used at once: no 2 s field-preference window of not-available heading (~20 frames
+        # at 10 Hz). *M lines carry no tilt (LevelAssumed Yes), *H lines do (No).
+        ok = [i for i, h in enumerate(frames) if h.named["SensorState"] == "Ok"]
+        last_m = max(i for i in ok if frames[i]["Heading"] is not None
+                     and frames[i].named["LevelAssumed"] == "Yes")
+        first_h = min(i for i in ok if i > last_m and frames[i]["Heading"] is not None
+                      and frames[i].named["LevelAssumed"] == "No")
+        gap = sum(1 for i in ok if last_m < i < first_h)
+        print(f"switch back to *H: {gap} CompassHeading frame(s) without a heading")
+        self.assertLessEqual(gap, 5, "heading not available after the gateway's switch to *H")
         # Back in *H: attitude output again (no field), through the second disconnect too.
         while time.monotonic() - sim.started < 26.0:
             c.receive(0.2)
