@@ -5,6 +5,7 @@
 #include <system_error>
 #include <time.h>
 
+#include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
 #include <net/if.h>
@@ -53,6 +54,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
         on_bus_state_(std::move(on_bus_state)),
         socket_(ex),
         timer_(ex),
+        drain_timer_(ex),
         core_(config_.tx_capacity, config_.timings) {}
 
   void start() {
@@ -71,7 +73,14 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     ++generation_;
     boost::system::error_code ignored;
     timer_.cancel();
+    drain_timer_.cancel();
     socket_.close(ignored);
+  }
+
+  void drain(std::chrono::milliseconds limit, std::function<void(std::size_t)> done) {
+    drain_deadline_ = std::chrono::steady_clock::now() + limit;
+    drain_done_ = std::move(done);
+    poll_drain();
   }
 
   PushResult send(const can_frame& f, TxClass cls) noexcept {
@@ -243,6 +252,25 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     });
   }
 
+  // Polled rather than signalled by the core: draining happens once, at exit, and a 5 ms poll
+  // keeps the send path free of a hook used nowhere else.
+  void poll_drain() {
+    const std::size_t left = core_.queued();
+    if (stopped_ || left == 0 || std::chrono::steady_clock::now() >= drain_deadline_) {
+      auto done = std::move(drain_done_);
+      drain_done_ = nullptr;
+      boost::asio::post(socket_.get_executor(), [done = std::move(done), left] {
+        if (done) done(left);
+      });
+      return;
+    }
+    drain_timer_.expires_after(std::chrono::milliseconds(5));
+    drain_timer_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
+      if (ec == boost::asio::error::operation_aborted && !self->drain_done_) return;
+      self->poll_drain();
+    });
+  }
+
   void arm_writable() {
     if (waiting_write_) return;
     waiting_write_ = true;
@@ -260,6 +288,9 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   BusStateHandler on_bus_state_;
   RawProtocol::socket socket_;
   boost::asio::steady_timer timer_;
+  boost::asio::steady_timer drain_timer_;
+  std::chrono::steady_clock::time_point drain_deadline_{};
+  std::function<void(std::size_t)> drain_done_;
   TransportCore core_;
   int bound_index_ = 0;
   std::uint64_t generation_ = 0;
@@ -284,6 +315,10 @@ void SocketCanTransport::start() {
 }
 void SocketCanTransport::stop() noexcept {
   impl_->stop();
+}
+void SocketCanTransport::drain(std::chrono::milliseconds limit,
+                               std::function<void(std::size_t left)> done) {
+  impl_->drain(limit, std::move(done));
 }
 PushResult SocketCanTransport::send(const can_frame& f, TxClass cls) noexcept {
   return impl_->send(f, cls);

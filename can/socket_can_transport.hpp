@@ -9,6 +9,7 @@
 // handlers still queued in the io_context then find a stopped transport and do nothing.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -53,6 +54,12 @@ class SocketCanTransport {
   // start-up misconfiguration. Later failures are states and counters, never exceptions.
   void start();
   void stop() noexcept;
+
+  // Calls done(left) on the executor once the send queue is empty, or when `limit` has passed
+  // with `left` frames still queued (stop() then drops them). For a clean exit: the last
+  // acknowledgements and CalibrationStatus should reach a congested bus before the socket
+  // closes. Sending goes on as usual meanwhile (retries, waits for writability).
+  void drain(std::chrono::milliseconds limit, std::function<void(std::size_t left)> done);
 
   // Queue a frame and send what can be sent now.
   PushResult send(const can_frame& f, TxClass cls) noexcept;

@@ -424,10 +424,25 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     session_timer_.cancel();
     signals_.cancel();
     if (reader_) reader_->stop();
+    if (!can_) return close_down();
+    // Frames already queued (the ack and CalibrationStatus of a commit that has just completed)
+    // get a bounded time to reach a congested bus before the socket closes.
+    can_->drain(kShutdownDrainLimit, [self = shared_from_this()](std::size_t left) {
+      if (left > 0) {
+        self->log_->warn("shutdown: {} CAN frame(s) not sent within {} ms, dropped", left,
+                         kShutdownDrainLimit.count());
+      }
+      self->close_down();
+    });
+  }
+
+  void close_down() {
     if (can_) can_->stop();
     worker_.join();
     log_->info("compass-gateway: stopped");
   }
+
+  static constexpr std::chrono::milliseconds kShutdownDrainLimit{500};
 
   boost::asio::io_context& io_;
   GatewayConfig config_;

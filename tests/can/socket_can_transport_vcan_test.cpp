@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -232,6 +233,68 @@ TEST(SocketCanTransport, EnobufsIsRetriedOnATimerWhileThePeriodicValueIsReplaced
                                                          {0x540, 3},    {0x540, 4}, {periodic, 50},
                                                          {0x540, 5},    {0x540, 6}};
   EXPECT_EQ(seen, expected);
+  sh("tc qdisc del dev vcan0 root");
+}
+
+// drain() is what the gateway calls at exit: it must wait while frames are held back by a
+// full queue (here a plugged qdisc), report 0 once they are out, and give up at its limit
+// reporting what is left.
+TEST(SocketCanTransport, DrainWaitsForQueuedFramesAndReportsWhatIsLeftAtItsLimit) {
+  load_sch_plug();
+  sh("tc qdisc add dev vcan0 root plug limit 64");
+  boost::asio::io_context io;
+  Listener peer(io);
+  {
+    SocketCanTransport t(io.get_executor(), config(), {});
+    t.start();
+    for (std::uint8_t a = 1; a <= 7; ++a)
+      t.send(frame(0x540, a), TxClass::must_deliver);
+    EXPECT_EQ(t.queued(), 3u);  // four fill the qdisc
+
+    std::optional<std::size_t> left;
+    const auto began = std::chrono::steady_clock::now();
+    t.drain(std::chrono::seconds(5), [&](std::size_t n) { left = n; });
+    // Still plugged: drain must not report while frames wait.
+    run_until(
+        io, [&] { return left.has_value(); }, 300ms);
+    EXPECT_FALSE(left.has_value());
+    sh("tc qdisc change dev vcan0 root plug release_indefinite");
+    EXPECT_TRUE(run_until(io, [&] { return left.has_value(); }));
+    EXPECT_EQ(left, std::optional<std::size_t>(0));
+    EXPECT_GE(std::chrono::steady_clock::now() - began, 300ms);
+    std::vector<int> seen;
+    EXPECT_TRUE(run_until(io, [&] {
+      for (const can_frame& f : peer.drain())
+        seen.push_back(f.data[0]);
+      return seen.size() >= 7u;
+    }));
+    EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+    t.stop();
+  }
+  sh("tc qdisc del dev vcan0 root");
+
+  // Plugged for good: drain gives up at its limit and says how many frames are left.
+  sh("tc qdisc add dev vcan0 root plug limit 64");
+  {
+    SocketCanTransport t(io.get_executor(), config(), {});
+    t.start();
+    for (std::uint8_t a = 1; a <= 6; ++a)
+      t.send(frame(0x540, a), TxClass::must_deliver);
+    std::optional<std::size_t> left;
+    const auto began = std::chrono::steady_clock::now();
+    t.drain(200ms, [&](std::size_t n) { left = n; });
+    EXPECT_TRUE(run_until(io, [&] { return left.has_value(); }));
+    EXPECT_GE(std::chrono::steady_clock::now() - began, 200ms);
+    EXPECT_EQ(left, std::optional<std::size_t>(2));
+
+    // A drain pending when the transport stops reports at once, with what it drops.
+    std::optional<std::size_t> again;
+    t.drain(std::chrono::seconds(30), [&](std::size_t n) { again = n; });
+    t.stop();
+    EXPECT_TRUE(run_until(
+        io, [&] { return again.has_value(); }, 1s));
+    EXPECT_EQ(again, std::optional<std::size_t>(2));
+  }
   sh("tc qdisc del dev vcan0 root");
 }
 
