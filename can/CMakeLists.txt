@@ -20,3 +20,12 @@ add_library(cgw::can ALIAS cgw_can)
 target_include_directories(cgw_can PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_can PUBLIC Boost::headers Threads::Threads PRIVATE cgw::warnings)
 target_compile_definitions(cgw_can PUBLIC BOOST_ASIO_NO_DEPRECATED)
+
+# The wire layers of the network profiles, each in its own folder and library:
+#   netmgmt/   ISO 11783-5 / J1939-81 network management, pure (NAME, address claim, requests)
+#   nmea2000/  NMEA 2000 identifiers, fast packets, the PGNs the gateway sends and receives
+foreach(sub netmgmt nmea2000)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

@@ -46,3 +46,10 @@ cgw_add_script_test(compass_decode_cli_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compass_decode_cli_test.sh $<TARGET_FILE:compass-decode>
           ${PROJECT_SOURCE_DIR}
   LABELS can TIMEOUT 120)
+
+# Tests of the profile wire layers (can/netmgmt, can/nmea2000), one folder each.
+foreach(sub netmgmt nmea2000)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
