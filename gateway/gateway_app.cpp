@@ -13,19 +13,19 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include "calib/estimate.hpp"
-#include "can/id_scheme.hpp"
-#include "can/messages.hpp"
 #include "can/socket_can_transport.hpp"
-#include "gateway/core/calibration_session.hpp"
-#include "gateway/core/calibration_store.hpp"
-#include "gateway/core/settings_from_config.hpp"
-#include "gateway/field_preference.hpp"
-#include "gateway/output_messages.hpp"
-#include "gateway/reader_settings.hpp"
-#include "gateway/sample_processor.hpp"
-#include "gateway/sensor_mode_keeper.hpp"
+#include "gateway/calibration/calibration_session.hpp"
+#include "gateway/config/settings_from_config.hpp"
+#include "gateway/persistence/address_store.hpp"
+#include "gateway/persistence/atomic_file.hpp"
+#include "gateway/persistence/calibration_store.hpp"
+#include "gateway/pipeline/field_preference.hpp"
+#include "gateway/pipeline/output_messages.hpp"
+#include "gateway/pipeline/reader_settings.hpp"
+#include "gateway/pipeline/sample_processor.hpp"
+#include "gateway/pipeline/sensor_mode_keeper.hpp"
+#include "gateway/profiles/make_profile.hpp"
 #include "gateway/serial/serial_reader.hpp"
-#include "gateway/tx_schedule.hpp"
 
 namespace cgw::gateway {
 
@@ -33,16 +33,6 @@ namespace {
 
 using namespace std::chrono_literals;
 using Clock = serial::Clock;
-
-Clock::duration period_of(double hz) {
-  if (!(hz > 0.0)) return Clock::duration::zero();
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
-
-std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {
-  const std::uint64_t d = now >= before ? now - before : 0;
-  return static_cast<std::uint32_t>(std::min<std::uint64_t>(d, 254));
-}
 
 }  // namespace
 
@@ -52,13 +42,14 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
       : io_(io),
         config_(std::move(config)),
         log_(std::move(log)),
-        ids_(id_scheme(config_.can)),
         identity_(sensor_identity(config_)),
         store_(config_.calibration.file),
         processor_(
             HeadingSettings{config_.output.heading_reference, config_.output.declination_deg}),
         started_(Clock::now()),
-        tx_(tx_table(), started_),
+        address_file_(address_file_path(config_.calibration.file,
+                                        profiles::kept_state_name(config_.can.profile))),
+        profile_(profiles::make_profile(config_, profile_context(), started_)),
         tx_timer_(io),
         session_timer_(io),
         signals_(io, SIGINT, SIGTERM),
@@ -87,7 +78,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     auto self = shared_from_this();
     can::TransportConfig tc;
     tc.interface = config_.can.interface;
-    tc.filters = can::gateway_receive_filters(ids_);
+    tc.filters = profile_->receive_filters();
     can_.emplace(
         io_.get_executor(), tc, [self](const can::ReceivedFrame& f) { self->on_frame(f); },
         [self](can::BusState s) { self->on_bus_state(s); });
@@ -108,10 +99,14 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
         self->request_shutdown();
       }
     });
-    log_->info("compass-gateway: serial {} ({} at {} baud), CAN {} node {} ({} IDs)",
-               config_.serial.device, serial::protocol_name(config_.serial.protocol),
-               config_.serial.baud, config_.can.interface, static_cast<int>(ids_.node_id),
-               ids_.extended ? "29-bit" : "11-bit");
+    log_->info("compass-gateway: serial {} ({} at {} baud), CAN {}: {}", config_.serial.device,
+               serial::protocol_name(config_.serial.protocol), config_.serial.baud,
+               config_.can.interface, profile_->describe());
+    {
+      profiles::ProfileOutput out;
+      profile_->start(Clock::now(), out);
+      perform(out);
+    }
     arm_tx();
     run_session(Tick{});
   }
@@ -128,15 +123,17 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
  private:
   static double rad2deg(double r) { return r * 57.29577951308232; }
 
-  std::vector<TxPeriod> tx_table() const {
-    const RateSettings& r = config_.rates;
-    return {
-        {can::MessageKind::compass_heading, period_of(r.compass_heading_hz), true},
-        {can::MessageKind::compass_field, period_of(r.compass_field_hz), true},
-        {can::MessageKind::compass_field_raw, period_of(r.compass_field_raw_hz),
-         config_.output.raw_field},
-        {can::MessageKind::gateway_health, period_of(r.gateway_health_hz), true},
-    };
+  profiles::ProfileContext profile_context() const {
+    profiles::ProfileContext c;
+    if (!profiles::kept_state_name(config_.can.profile).empty()) {
+      c.kept_address = load_address(address_file_);
+    }
+    // A NAME's default unique number: this machine and this compass, the same after a restart.
+    const FileRead id = read_small_file("/etc/machine-id", 128);
+    c.stable_identity =
+        (id.status == FileRead::Status::ok ? id.bytes : std::string("no-machine-id")) + ":" +
+        (config_.serial.sensor_id.empty() ? config_.serial.device : config_.serial.sensor_id);
+    return c;
   }
 
   void apply(const CalibrationRecord& record) {
@@ -152,7 +149,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     if (!field_preference_.accept(kind, s.arrival)) return;
     const CarrierOutputs out = processor_.process(s);
     device_alarm_ = out.device_alarm;
-    outputs_.update(out);
+    latest_ = out;
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
       sensor_output_ = kind;
       run_session(SensorOutputChanged{kind});
@@ -179,20 +176,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   void on_frame(const can::ReceivedFrame& rf) {
-    const can::CommandDecode d = can::decode_gateway_command(rf.frame, ids_);
-    if (!d.is_command()) return;
-    if (d.malformed()) {
-      MalformedCommand m;
-      if (d.command.opcode) m.opcode_raw = static_cast<std::uint8_t>(*d.command.opcode);
-      m.sequence = d.command.sequence;
-      run_session(m);
-      return;
-    }
-    Command c;
-    c.opcode = d.command.opcode.value_or(static_cast<can::Opcode>(255));
-    c.sequence = d.command.sequence.value_or(0);
-    c.argument = d.command.argument.value_or(0);
-    run_session(c);
+    profiles::ProfileOutput out;
+    profile_->on_frame(rf, Clock::now(), out);
+    perform(out);
   }
 
   void on_bus_state(can::BusState s) {
@@ -222,37 +208,24 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   void do_action(const SendAck& a) {
-    can::GatewayCommandAckMsg m;
-    if (a.opcode_raw) m.opcode = static_cast<can::Opcode>(*a.opcode_raw);
-    m.sequence = a.sequence;
-    m.result = a.result;
     if (a.result != can::CommandResult::ok) ++commands_rejected_;
-    log_->info("command: opcode {} seq {} -> result {}", a.opcode_raw ? *a.opcode_raw : 255,
-               a.sequence ? *a.sequence : 255, static_cast<int>(a.result));
-    send(can::encode(m, ids_), can::TxClass::must_deliver);
+    log_->debug("command: opcode {} seq {} -> result {}", a.opcode_raw ? *a.opcode_raw : 255,
+                a.sequence ? *a.sequence : 255, static_cast<int>(a.result));
+    profiles::ProfileOutput out;
+    profile_->on_ack(a, out);
+    perform(out);
   }
 
   void do_action(const PublishStatus& a) {
-    can::CalibrationStatusMsg m;
-    m.state = a.state;
-    m.progress_pct = a.progress_pct;
-    m.coverage_deg = a.coverage_deg;
-    m.samples = a.samples;
-    m.reason = a.reason;
-    send(can::encode(m, ids_), can::TxClass::periodic);
+    profiles::ProfileOutput out;
+    profile_->on_status(a, out);
+    perform(out);
   }
 
   void do_action(const PublishResult& a) {
-    can::CalibrationResultMsg m;
-    if (a.report) {
-      m.alpha_deg = a.report->alpha_deg;
-      m.beta_deg = a.report->beta_deg;
-      m.sigma_alpha_deg = a.report->sigma_alpha_deg;
-      m.sigma_beta_deg = a.report->sigma_beta_deg;
-      m.quality = a.report->quality;
-      m.active = a.report->active;
-    }
-    send(can::encode(m, ids_), can::TxClass::must_deliver);
+    profiles::ProfileOutput out;
+    profile_->on_result(a, out);
+    perform(out);
   }
 
   void do_action(const StartCompute& a) {
@@ -349,59 +322,59 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   void do_action(const ApplyDeclination& a) { processor_.set_declination(a.declination_deg); }
 
-  // --- transmission ----------------------------------------------------------------------------
-  void send(const can_frame& f, can::TxClass cls) {
-    if (can_) can_->send(f, cls);
+  // --- the profile ---------------------------------------------------------------------------
+  // Performs what the profile asked for: frames, session events (commands from the bus), an
+  // address to keep across restarts, log lines.
+  void perform(profiles::ProfileOutput& out) {
+    for (const profiles::OutgoingFrame& f : out.frames)
+      if (can_) can_->send(f.frame, f.cls);
+    for (const std::string& line : out.log_info)
+      log_->info("{}", line);
+    if (out.persist_address) persist_address(*out.persist_address);
+    for (const SessionEvent& e : out.session_events)
+      run_session(e);
+  }
+
+  void persist_address(std::uint8_t address) {
+    auto self = shared_from_this();
+    boost::asio::post(worker_, [self, address] {
+      const std::string error = store_address(self->address_file_, address);
+      if (!error.empty()) {
+        boost::asio::post(self->io_, [self, error] {
+          self->log_->error("network: cannot keep the claimed address: {}", error);
+        });
+      }
+    });
   }
 
   void arm_tx() {
     if (stopped_) return;
-    tx_timer_.expires_at(tx_.next_deadline());
+    tx_timer_.expires_at(profile_->next_wakeup());
     auto self = shared_from_this();
     tx_timer_.async_wait([self](boost::system::error_code ec) {
       if (ec || self->stopped_) return;
-      for (can::MessageKind k : self->tx_.due(Clock::now()))
-        self->send_periodic(k);
+      profiles::ProfileOutput out;
+      self->profile_->on_tick(self->snapshot(), Clock::now(), out);
+      self->perform(out);
       self->arm_tx();
     });
   }
 
-  void send_periodic(can::MessageKind k) {
-    const can::SensorState state = sensor_state(link_, device_alarm_);
-    switch (k) {
-      case can::MessageKind::compass_heading:
-        send(can::encode(outputs_.heading(state), ids_), can::TxClass::periodic);
-        break;
-      case can::MessageKind::compass_field:
-        send(can::encode(outputs_.field(), ids_), can::TxClass::periodic);
-        break;
-      case can::MessageKind::compass_field_raw:
-        send(can::encode(outputs_.field_raw(), ids_), can::TxClass::periodic);
-        break;
-      case can::MessageKind::gateway_health:
-        send_health(state);
-        break;
-      default:
-        break;
-    }
-  }
-
-  void send_health(can::SensorState state) {
+  profiles::GatewaySnapshot snapshot() const {
     const serial::ReaderCounters rc = reader_->counters();
     const can::TransportCounters tc = can_->counters();
-    can::GatewayHealthMsg m;
-    m.uptime_s = static_cast<std::uint32_t>(
-        std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_).count());
-    m.sensor_state = state;
-    m.bus_state = bus_state_;
-    m.serial_lines_accepted = saturating_delta(rc.lines_accepted, health_base_.lines_accepted);
-    m.serial_lines_rejected = saturating_delta(rc.rejected_total(), health_base_.lines_rejected);
-    m.can_frames_dropped = saturating_delta(tc.frames_not_sent(), health_base_.frames_dropped);
-    m.commands_rejected = saturating_delta(commands_rejected_, health_base_.commands_rejected);
-    m.calibration_file = calibration_file_state();
-    health_base_ = {rc.lines_accepted, rc.rejected_total(), tc.frames_not_sent(),
-                    commands_rejected_};
-    send(can::encode(m, ids_), can::TxClass::periodic);
+    profiles::GatewaySnapshot g;
+    g.latest = &latest_;
+    g.sensor_state = sensor_state(link_, device_alarm_);
+    g.bus_state = bus_state_;
+    g.calibration_file = calibration_file_state();
+    g.declination_east_deg = processor_.settings().declination_east_deg;
+    g.uptime = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_);
+    g.serial_lines_accepted = rc.lines_accepted;
+    g.serial_lines_rejected = rc.rejected_total();
+    g.can_frames_dropped = tc.frames_not_sent();
+    g.commands_rejected = commands_rejected_;
+    return g;
   }
 
   can::CalibrationFileState calibration_file_state() const {
@@ -447,13 +420,13 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   boost::asio::io_context& io_;
   GatewayConfig config_;
   std::shared_ptr<spdlog::logger> log_;
-  can::IdScheme ids_;
   SensorIdentity identity_;
   CalibrationStore store_;
   SampleProcessor processor_;
   Clock::time_point started_;
-  TxSchedule tx_;
-  OutputMessages outputs_;
+  std::filesystem::path address_file_;  // what a claiming profile keeps across restarts
+  std::unique_ptr<profiles::NetworkProfile> profile_;
+  std::optional<CarrierOutputs> latest_;
   boost::asio::steady_timer tx_timer_;
   boost::asio::steady_timer session_timer_;
   boost::asio::signal_set signals_;
@@ -470,9 +443,6 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   can::BusState bus_state_ = can::BusState::active;
   LoadProblem calibration_file_problem_ = LoadProblem::missing;
   std::uint64_t commands_rejected_ = 0;
-  struct HealthBase {
-    std::uint64_t lines_accepted = 0, lines_rejected = 0, frames_dropped = 0, commands_rejected = 0;
-  } health_base_;
   int durable_ops_in_flight_ = 0;
   bool shutdown_requested_ = false;
   bool stopped_ = false;

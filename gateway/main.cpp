@@ -9,9 +9,9 @@
 #include <boost/asio/io_context.hpp>
 
 #include "can/dbc_writer.hpp"
-#include "gateway/core/config_loader.hpp"
-#include "gateway/core/logging.hpp"
+#include "gateway/config/config_loader.hpp"
 #include "gateway/gateway_app.hpp"
+#include "gateway/logging/logging.hpp"
 
 int main(int argc, char** argv) {
   using namespace cgw::gateway;

@@ -1,4 +1,4 @@
-# Unit tests of the gateway's pure core (gateway/core): configuration, durable calibration
+# Unit tests of the gateway's pure core (gateway/config, calibration, persistence, logging): configuration, durable calibration
 # store, calibration session, logging set-up; golden files in tests/data/gateway/.
 find_package(nlohmann_json 3.10 REQUIRED)
 
@@ -29,6 +29,6 @@ endif()
 # The install rules of the systemd unit and the configuration (prefixes, DESTDIR, no overwrite).
 cgw_add_script_test(gateway_install_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh
-          ${PROJECT_BINARY_DIR}/gateway/core/cmake_install.cmake
+          ${PROJECT_BINARY_DIR}/gateway/cmake_install.cmake
           ${PROJECT_SOURCE_DIR}/gateway/systemd/compass-gateway.service
   TIMEOUT 60)

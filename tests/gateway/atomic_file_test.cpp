@@ -1,4 +1,4 @@
-#include "gateway/core/atomic_file.hpp"
+#include "gateway/persistence/atomic_file.hpp"
 
 #include <filesystem>
 #include <string>

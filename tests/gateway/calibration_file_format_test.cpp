@@ -1,6 +1,6 @@
 // The calibration file format: the documented checksum, golden files written by an independent
 // implementation (tests/data/gateway/make_golden.py), and one golden file per kind of damage.
-#include "gateway/core/calibration_file_format.hpp"
+#include "gateway/persistence/calibration_file_format.hpp"
 
 #include <cstdio>
 #include <string>

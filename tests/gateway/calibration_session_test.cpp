@@ -2,7 +2,7 @@
 // real estimator, abort, timeout, commit/revert with their failures, the access key, malformed
 // frames, sensor mode switching, and the CalibrationStatus schedule. Every refused command is
 // checked to leave the whole state unchanged.
-#include "gateway/core/calibration_session.hpp"
+#include "gateway/calibration/calibration_session.hpp"
 
 #include <array>
 #include <chrono>

@@ -1,6 +1,6 @@
 // The durable store: round trip, keeping the previous calibration, revert semantics, a crash
 // between write and rename (a stray temp file), damaged files and I/O errors as values.
-#include "gateway/core/calibration_store.hpp"
+#include "gateway/persistence/calibration_store.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -11,7 +11,7 @@
 
 #include <sys/stat.h>
 
-#include "gateway/core/atomic_file.hpp"
+#include "gateway/persistence/atomic_file.hpp"
 #include "gateway_test_support.hpp"
 
 namespace cgw::gateway {

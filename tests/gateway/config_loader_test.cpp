@@ -1,6 +1,6 @@
 // Configuration: defaults (= the shipped DBC's IDs), the example file, precedence file <
 // command line, and that every bad value is an error naming its key.
-#include "gateway/core/config_loader.hpp"
+#include "gateway/config/config_loader.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -15,7 +15,7 @@
 
 #include "can/id_scheme.hpp"
 #include "can/message_catalog.hpp"
-#include "gateway/core/config_names.hpp"
+#include "gateway/config/config_names.hpp"
 #include "gateway/serial/protocol.hpp"
 
 namespace cgw::gateway {
@@ -177,7 +177,7 @@ access_key = 4242
   EXPECT_EQ(from_file.serial.baud, 9600);
   EXPECT_EQ(from_file.serial.protocol, SerialProtocol::nmea);
   EXPECT_EQ(from_file.can.node_id, 3);
-  EXPECT_DOUBLE_EQ(from_file.output.declination_deg, -4.5);
+  EXPECT_EQ(from_file.output.declination_deg, -4.5);
   EXPECT_EQ(from_file.output.heading_reference, can::HeadingReference::true_north);
   EXPECT_EQ(from_file.calibration.access_key, 4242);
   EXPECT_EQ(from_file.can.interface, "can0");  // untouched keys keep their defaults
@@ -187,7 +187,7 @@ access_key = 4242
       run({"--baud", "38400", "--config", f.path(), "--node-id", "7", "--declination", "2"}));
   EXPECT_EQ(both.serial.baud, 38400);
   EXPECT_EQ(both.can.node_id, 7);
-  EXPECT_DOUBLE_EQ(both.output.declination_deg, 2.0);
+  EXPECT_EQ(both.output.declination_deg, 2.0);
   EXPECT_EQ(both.serial.device, "/dev/ttyS1");  // from the file
   EXPECT_EQ(both.serial.protocol, SerialProtocol::nmea);
   EXPECT_EQ(both.calibration.access_key, 4242);
@@ -263,6 +263,34 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "false",
       "--log-level",
       "debug",
+      "--profile",
+      "nmea2000",
+      "--n2k-address",
+      "77",
+      "--n2k-unique-number",
+      "123456",
+      "--n2k-manufacturer-code",
+      "999",
+      "--n2k-device-instance",
+      "9",
+      "--n2k-system-instance",
+      "3",
+      "--n2k-device-function",
+      "140",
+      "--n2k-device-class",
+      "60",
+      "--n2k-heading-rate",
+      "20",
+      "--n2k-rate-of-turn-rate",
+      "5",
+      "--n2k-attitude-rate",
+      "2",
+      "--n2k-variation-rate",
+      "0.5",
+      "--n2k-field-rate",
+      "4",
+      "--n2k-heartbeat-rate",
+      "0.1",
   }));
   GatewayConfig e;
   e.serial.device = "/dev/serial/by-id/usb-X";
@@ -293,9 +321,23 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.calibration.access_key = -77;
   e.calibration.allow_sensor_mode_switch = false;
   e.log.level = LogLevel::debug;
+  e.can.profile = ProfileKind::nmea2000;
+  e.nmea2000.preferred_address = 77;
+  e.nmea2000.unique_number = 123456;
+  e.nmea2000.manufacturer_code = 999;
+  e.nmea2000.device_instance = 9;
+  e.nmea2000.system_instance = 3;
+  e.nmea2000.device_function = 140;
+  e.nmea2000.device_class = 60;
+  e.nmea2000.heading_hz = 20.0;
+  e.nmea2000.rate_of_turn_hz = 5.0;
+  e.nmea2000.attitude_hz = 2.0;
+  e.nmea2000.variation_hz = 0.5;
+  e.nmea2000.field_hz = 4.0;
+  e.nmea2000.heartbeat_hz = 0.1;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 33u);
+  EXPECT_EQ(config_keys().size(), 47u);
 }
 
 struct BadValue {
@@ -408,7 +450,7 @@ TEST(ConfigLoader, HexAndDecimalBaseIdsAreTheSame) {
 TEST(ConfigLoader, IntegerValuesAreAcceptedForNumberKeys) {
   TomlFile f("[output]\ndeclination_deg = 3\n[rates]\ncompass_heading_hz = 5\n");
   const GatewayConfig c = expect_config(run({"--config", f.path()}));
-  EXPECT_DOUBLE_EQ(c.output.declination_deg, 3.0);
+  EXPECT_EQ(c.output.declination_deg, 3.0);
   EXPECT_DOUBLE_EQ(c.rates.compass_heading_hz, 5.0);
 }
 

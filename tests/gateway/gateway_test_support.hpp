@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "calib/units.hpp"
-#include "gateway/core/calibration_record.hpp"
-#include "gateway/core/utc_time_text.hpp"
+#include "gateway/calibration/calibration_record.hpp"
+#include "gateway/persistence/utc_time_text.hpp"
 
 namespace cgw::gateway::test {
 

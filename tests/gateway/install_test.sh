@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The deployment install rules (gateway/core/install_deployment.cmake): with prefix /usr the
+# The deployment install rules (gateway/install_deployment.cmake): with prefix /usr the
 # unit is installed unchanged and the configuration lands in /etc; another prefix rewrites the
 # unit's paths; an existing configuration is never overwritten.
 set -euo pipefail
-install_script=$1   # <build>/gateway/core/cmake_install.cmake
+install_script=$1   # <build>/gateway/cmake_install.cmake
 source_unit=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

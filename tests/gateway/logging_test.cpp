@@ -1,6 +1,6 @@
 // Logging: the journal format carries sd-daemon priority prefixes, the plain one a timestamp and
 // the level; $JOURNAL_STREAM is matched against stderr's device and inode.
-#include "gateway/core/logging.hpp"
+#include "gateway/logging/logging.hpp"
 
 #include <regex>
 #include <sstream>

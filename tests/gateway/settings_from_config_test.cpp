@@ -1,4 +1,4 @@
-#include "gateway/core/settings_from_config.hpp"
+#include "gateway/config/settings_from_config.hpp"
 
 #include <chrono>
 

@@ -1,4 +1,4 @@
-#include "gateway/core/strict_parse.hpp"
+#include "gateway/config/strict_parse.hpp"
 
 #include <cstdint>
 

@@ -1,4 +1,4 @@
-#include "gateway/core/utc_time_text.hpp"
+#include "gateway/persistence/utc_time_text.hpp"
 
 #include <chrono>
 

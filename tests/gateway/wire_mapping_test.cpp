@@ -1,7 +1,7 @@
 // calib's codes onto the wire enums, by name: every calib code (all of them, iterated) must map
 // to the wire Reason named as its CamelCase, and no two to the same one, so a calib code added
 // without a wire value is caught.
-#include "gateway/core/wire_mapping.hpp"
+#include "gateway/calibration/wire_mapping.hpp"
 
 #include <cctype>
 #include <map>

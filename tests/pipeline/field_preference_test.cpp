@@ -1,6 +1,6 @@
 // FieldPreference: field samples win over interleaved attitude-only ones for 2 s, except after
 // the gateway itself switched the device back to attitude output.
-#include "gateway/field_preference.hpp"
+#include "gateway/pipeline/field_preference.hpp"
 
 #include <chrono>
 

@@ -1,4 +1,4 @@
-#include "gateway/output_messages.hpp"
+#include "gateway/pipeline/output_messages.hpp"
 
 #include <chrono>
 

@@ -1,6 +1,6 @@
 // The [serial] settings reach the serial reader: reader_config() is what GatewayApp gives
 // SerialReader, and on a real pty the configured init commands go out after the connect.
-#include "gateway/reader_settings.hpp"
+#include "gateway/pipeline/reader_settings.hpp"
 
 #include <chrono>
 #include <string>

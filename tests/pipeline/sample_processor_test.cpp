@@ -1,4 +1,4 @@
-#include "gateway/sample_processor.hpp"
+#include "gateway/pipeline/sample_processor.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,6 +1,6 @@
 // SensorModeKeeper: the HMR3300 mode a session wants survives closed ports and reconnects, and
 // no mode command (an NVM write) is sent when the device is already in the wanted mode.
-#include "gateway/sensor_mode_keeper.hpp"
+#include "gateway/pipeline/sensor_mode_keeper.hpp"
 
 #include <gtest/gtest.h>
 

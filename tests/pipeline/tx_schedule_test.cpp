@@ -1,4 +1,4 @@
-#include "gateway/tx_schedule.hpp"
+#include "gateway/pipeline/tx_schedule.hpp"
 
 #include <chrono>
 

@@ -1,0 +1,51 @@
+#include "gateway/calibration/calibration_record.hpp"
+
+#include <utility>
+
+namespace cgw::gateway {
+
+bool same_in_plane_iron(const std::optional<calib::InPlaneIron>& oa,
+                        const std::optional<calib::InPlaneIron>& ob) noexcept {
+  if (oa.has_value() != ob.has_value()) return false;
+  if (!oa) return true;
+  const calib::InPlaneIron& a = *oa;
+  const calib::InPlaneIron& b = *ob;
+  return a.hard_iron_body_xy == b.hard_iron_body_xy &&
+         a.soft_iron_correction == b.soft_iron_correction && a.semi_major == b.semi_major &&
+         a.semi_minor == b.semi_minor && a.major_axis_angle_rad == b.major_axis_angle_rad &&
+         a.residual_rms == b.residual_rms && a.refinement_iterations == b.refinement_iterations;
+}
+
+bool operator==(const CalibrationRecord& a, const CalibrationRecord& b) noexcept {
+  return a.identity == b.identity && a.committed_at == b.committed_at && a.method == b.method &&
+         a.misalignment == b.misalignment && a.sigma_alpha_rad == b.sigma_alpha_rad &&
+         a.sigma_beta_rad == b.sigma_beta_rad && a.quality == b.quality && a.reasons == b.reasons &&
+         a.samples == b.samples && a.coverage_deg == b.coverage_deg &&
+         same_in_plane_iron(a.in_plane_iron, b.in_plane_iron);
+}
+
+CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIdentity identity) {
+  CalibrationRecord r;
+  r.identity = std::move(identity);
+  r.method = result.method;
+  r.misalignment = result.misalignment;
+  r.sigma_alpha_rad = result.sigma_alpha_rad;
+  r.sigma_beta_rad = result.sigma_beta_rad;
+  r.quality = result.quality;
+  r.reasons = result.reasons;
+  r.samples = result.samples;
+  r.coverage_deg = result.coverage_deg;
+  r.in_plane_iron = result.in_plane_iron;
+  return r;
+}
+
+calib::CommittedCalibration to_committed(const CalibrationRecord& record,
+                                         bool iron_correction_enabled) noexcept {
+  calib::CommittedCalibration c;
+  c.misalignment = record.misalignment;
+  c.in_plane_iron = record.in_plane_iron;
+  c.iron_correction_enabled = iron_correction_enabled && record.in_plane_iron.has_value();
+  return c;
+}
+
+}  // namespace cgw::gateway

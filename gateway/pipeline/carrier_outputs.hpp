@@ -1,0 +1,33 @@
+// What the gateway knows about the CARRIER (vehicle/vessel body frame: x forward, y right,
+// z down) after one compass sample went through the compensation: the values that the CAN
+// messages CompassHeading, CompassField and CompassFieldRaw carry. Degrees and microtesla.
+// Every value is optional: a value the sample could not give is sent as not-available, never
+// as a made-up number.
+#pragma once
+
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "can/protocol_enums.hpp"
+#include "gateway/serial/compass_sample.hpp"
+
+namespace cgw::gateway {
+
+struct CarrierOutputs {
+  serial::Clock::time_point sample_time{};
+
+  std::optional<double> heading_deg;  // carrier x axis, [0, 360), w.r.t. `reference`
+  can::HeadingReference reference = can::HeadingReference::magnetic;  // of heading_deg
+  std::optional<double> pitch_deg;                                    // carrier, nose up positive
+  std::optional<double> roll_deg;  // carrier, right side down positive
+
+  std::optional<Eigen::Vector3d> field_body_uT;    // carrier frame, compensated
+  std::optional<Eigen::Vector3d> field_sensor_uT;  // sensor frame, as measured (raw)
+
+  bool compensated = false;    // the committed installation calibration was applied
+  bool level_assumed = false;  // a field heading without tilt data: the carrier assumed level
+  bool device_alarm = false;   // the device flagged its own reading unusable
+};
+
+}  // namespace cgw::gateway

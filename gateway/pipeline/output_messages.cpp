@@ -1,0 +1,84 @@
+#include "gateway/pipeline/output_messages.hpp"
+
+namespace cgw::gateway {
+
+namespace {
+std::size_t index(can::MessageKind k) noexcept {
+  return static_cast<std::size_t>(k);
+}
+}  // namespace
+
+can::SensorState sensor_state(serial::LinkState link, bool device_alarm) noexcept {
+  switch (link) {
+    case serial::LinkState::disconnected:
+      return can::SensorState::disconnected;
+    case serial::LinkState::no_data:
+      return can::SensorState::no_data;
+    case serial::LinkState::connected:
+      break;
+  }
+  return device_alarm ? can::SensorState::device_alarm : can::SensorState::ok;
+}
+
+const CarrierOutputs* OutputMessages::take_fresh(can::MessageKind kind) noexcept {
+  if (!latest_) return nullptr;
+  auto& used = last_used_[index(kind)];
+  if (used && *used >= latest_->sample_time) return nullptr;
+  used = latest_->sample_time;
+  return &*latest_;
+}
+
+std::uint8_t OutputMessages::next(can::MessageKind kind) noexcept {
+  std::uint8_t& c = counters_[index(kind)];
+  const std::uint8_t now = c;
+  c = can::next_counter(c);
+  return now;
+}
+
+can::CompassHeadingMsg OutputMessages::heading(can::SensorState state) noexcept {
+  can::CompassHeadingMsg m;
+  m.sensor_state = state;
+  m.counter = next(can::MessageKind::compass_heading);
+  m.reference = latest_ ? latest_->reference : can::HeadingReference::magnetic;
+  m.compensated = latest_ && latest_->compensated;
+  // A stale or disconnected sensor must not look like a live one, whatever was cached.
+  if (state != can::SensorState::ok && state != can::SensorState::device_alarm) {
+    take_fresh(can::MessageKind::compass_heading);
+    return m;
+  }
+  if (const CarrierOutputs* o = take_fresh(can::MessageKind::compass_heading)) {
+    m.heading_deg = o->heading_deg;
+    m.pitch_deg = o->pitch_deg;
+    m.roll_deg = o->roll_deg;
+    m.level_assumed = o->level_assumed;
+  }
+  return m;
+}
+
+can::CompassFieldMsg OutputMessages::field() noexcept {
+  can::CompassFieldMsg m;
+  m.counter = next(can::MessageKind::compass_field);
+  if (const CarrierOutputs* o = take_fresh(can::MessageKind::compass_field)) {
+    if (o->field_body_uT) {
+      m.x_body_uT = o->field_body_uT->x();
+      m.y_body_uT = o->field_body_uT->y();
+      m.z_body_uT = o->field_body_uT->z();
+    }
+  }
+  return m;
+}
+
+can::CompassFieldRawMsg OutputMessages::field_raw() noexcept {
+  can::CompassFieldRawMsg m;
+  m.counter = next(can::MessageKind::compass_field_raw);
+  if (const CarrierOutputs* o = take_fresh(can::MessageKind::compass_field_raw)) {
+    if (o->field_sensor_uT) {
+      m.x_sensor_uT = o->field_sensor_uT->x();
+      m.y_sensor_uT = o->field_sensor_uT->y();
+      m.z_sensor_uT = o->field_sensor_uT->z();
+    }
+  }
+  return m;
+}
+
+}  // namespace cgw::gateway

@@ -1,0 +1,24 @@
+#include "gateway/profiles/make_profile.hpp"
+
+#include "gateway/profiles/native_profile.hpp"
+
+namespace cgw::gateway::profiles {
+
+std::unique_ptr<NetworkProfile> make_profile(const GatewayConfig& config,
+                                             const ProfileContext& context,
+                                             Clock::time_point start) {
+  switch (config.can.profile) {
+    case ProfileKind::nmea2000:
+      (void)context;
+      break;
+    case ProfileKind::native:
+      break;
+  }
+  return std::make_unique<NativeProfile>(config, start);
+}
+
+std::string_view kept_state_name(ProfileKind kind) noexcept {
+  return kind == ProfileKind::nmea2000 ? "nmea2000" : "";
+}
+
+}  // namespace cgw::gateway::profiles

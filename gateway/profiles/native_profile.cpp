@@ -1,0 +1,154 @@
+#include "gateway/profiles/native_profile.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "can/messages.hpp"
+
+namespace cgw::gateway::profiles {
+
+namespace {
+
+Clock::duration period_of(double hz) {
+  if (!(hz > 0.0)) return Clock::duration::zero();
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
+}
+
+std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
+  const RateSettings& r = c.rates;
+  return {
+      {can::MessageKind::compass_heading, period_of(r.compass_heading_hz), true},
+      {can::MessageKind::compass_field, period_of(r.compass_field_hz), true},
+      {can::MessageKind::compass_field_raw, period_of(r.compass_field_raw_hz), c.output.raw_field},
+      {can::MessageKind::gateway_health, period_of(r.gateway_health_hz), true},
+  };
+}
+
+// GatewayHealth's per-period counts saturate at 254 (the codec saturates at each signal's own
+// maximum too).
+std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {
+  const std::uint64_t d = now >= before ? now - before : 0;
+  return static_cast<std::uint32_t>(std::min<std::uint64_t>(d, 254));
+}
+
+}  // namespace
+
+can::GatewayCommandAckMsg ack_message(const SendAck& a) noexcept {
+  can::GatewayCommandAckMsg m;
+  if (a.opcode_raw) m.opcode = static_cast<can::Opcode>(*a.opcode_raw);
+  m.sequence = a.sequence;
+  m.result = a.result;
+  return m;
+}
+
+can::CalibrationStatusMsg status_message(const PublishStatus& a) noexcept {
+  can::CalibrationStatusMsg m;
+  m.state = a.state;
+  m.progress_pct = a.progress_pct;
+  m.coverage_deg = a.coverage_deg;
+  m.samples = a.samples;
+  m.reason = a.reason;
+  return m;
+}
+
+can::CalibrationResultMsg result_message(const PublishResult& a) noexcept {
+  can::CalibrationResultMsg m;
+  if (a.report) {
+    m.alpha_deg = a.report->alpha_deg;
+    m.beta_deg = a.report->beta_deg;
+    m.sigma_alpha_deg = a.report->sigma_alpha_deg;
+    m.sigma_beta_deg = a.report->sigma_beta_deg;
+    m.quality = a.report->quality;
+    m.active = a.report->active;
+  }
+  return m;
+}
+
+SessionEvent session_event(const can::CommandDecode& d) noexcept {
+  if (d.malformed()) {
+    MalformedCommand m;
+    if (d.command.opcode) m.opcode_raw = static_cast<std::uint8_t>(*d.command.opcode);
+    m.sequence = d.command.sequence;
+    return m;
+  }
+  Command c;
+  c.opcode = d.command.opcode.value_or(static_cast<can::Opcode>(255));
+  c.sequence = d.command.sequence.value_or(0);
+  c.argument = d.command.argument.value_or(0);
+  return c;
+}
+
+NativeProfile::NativeProfile(const GatewayConfig& config, Clock::time_point start)
+    : ids_(id_scheme(config.can)), tx_(tx_table(config), start) {}
+
+std::vector<can_filter> NativeProfile::receive_filters() const {
+  return can::gateway_receive_filters(ids_);
+}
+
+void NativeProfile::start(Clock::time_point, ProfileOutput&) {}
+
+void NativeProfile::on_frame(const can::ReceivedFrame& f, Clock::time_point, ProfileOutput& out) {
+  const can::CommandDecode d = can::decode_gateway_command(f.frame, ids_);
+  if (!d.is_command()) return;
+  out.session_events.push_back(session_event(d));
+}
+
+void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
+  if (g.latest && *g.latest) outputs_.update(**g.latest);
+  for (can::MessageKind k : tx_.due(now)) {
+    switch (k) {
+      case can::MessageKind::compass_heading:
+        out.send(can::encode(outputs_.heading(g.sensor_state), ids_), can::TxClass::periodic);
+        break;
+      case can::MessageKind::compass_field:
+        out.send(can::encode(outputs_.field(), ids_), can::TxClass::periodic);
+        break;
+      case can::MessageKind::compass_field_raw:
+        out.send(can::encode(outputs_.field_raw(), ids_), can::TxClass::periodic);
+        break;
+      case can::MessageKind::gateway_health:
+        send_health(g, out);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+Clock::time_point NativeProfile::next_wakeup() const noexcept {
+  return tx_.next_deadline();
+}
+
+void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {
+  can::GatewayHealthMsg m;
+  m.uptime_s = static_cast<std::uint32_t>(g.uptime.count());
+  m.sensor_state = g.sensor_state;
+  m.bus_state = g.bus_state;
+  m.serial_lines_accepted = saturating_delta(g.serial_lines_accepted, health_base_.lines_accepted);
+  m.serial_lines_rejected = saturating_delta(g.serial_lines_rejected, health_base_.lines_rejected);
+  m.can_frames_dropped = saturating_delta(g.can_frames_dropped, health_base_.frames_dropped);
+  m.commands_rejected = saturating_delta(g.commands_rejected, health_base_.commands_rejected);
+  m.calibration_file = g.calibration_file;
+  health_base_ = {g.serial_lines_accepted, g.serial_lines_rejected, g.can_frames_dropped,
+                  g.commands_rejected};
+  out.send(can::encode(m, ids_), can::TxClass::periodic);
+}
+
+void NativeProfile::on_ack(const SendAck& a, ProfileOutput& out) {
+  out.send(can::encode(ack_message(a), ids_), can::TxClass::must_deliver);
+}
+
+void NativeProfile::on_status(const PublishStatus& s, ProfileOutput& out) {
+  out.send(can::encode(status_message(s), ids_), can::TxClass::periodic);
+}
+
+void NativeProfile::on_result(const PublishResult& r, ProfileOutput& out) {
+  out.send(can::encode(result_message(r), ids_), can::TxClass::must_deliver);
+}
+
+std::string NativeProfile::describe() const {
+  return "native protocol, node " + std::to_string(ids_.node_id) + " (" +
+         (ids_.extended ? "29-bit" : "11-bit") + " IDs)";
+}
+
+}  // namespace cgw::gateway::profiles

@@ -1,0 +1,54 @@
+// The native profile: the gateway's own protocol (docs/can-protocol.md, dbc/compass_gateway.dbc)
+// — 11-bit IDs by default or J1939-shaped 29-bit IDs, a node id instead of a claimed address,
+// no network management. Its message table is the native catalog (can/message_catalog.hpp) and
+// the periodic schedule (gateway/pipeline/tx_schedule.hpp) over it. Pure (see network_profile.hpp).
+#pragma once
+
+#include <cstdint>
+
+#include "can/id_scheme.hpp"
+#include "gateway/config/gateway_config.hpp"
+#include "gateway/pipeline/output_messages.hpp"
+#include "gateway/pipeline/tx_schedule.hpp"
+#include "gateway/profiles/network_profile.hpp"
+
+namespace cgw::gateway::profiles {
+
+class NativeProfile final : public NetworkProfile {
+ public:
+  NativeProfile(const GatewayConfig& config, Clock::time_point start);
+
+  std::string_view name() const noexcept override { return "native"; }
+  std::vector<can_filter> receive_filters() const override;
+  void start(Clock::time_point now, ProfileOutput& out) override;
+  void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) override;
+  void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
+  Clock::time_point next_wakeup() const noexcept override;
+  void on_ack(const SendAck& a, ProfileOutput& out) override;
+  void on_status(const PublishStatus& s, ProfileOutput& out) override;
+  void on_result(const PublishResult& r, ProfileOutput& out) override;
+  std::string describe() const override;
+
+  const can::IdScheme& ids() const noexcept { return ids_; }
+
+ private:
+  void send_health(const GatewaySnapshot& g, ProfileOutput& out);
+
+  can::IdScheme ids_;
+  TxSchedule tx_;
+  OutputMessages outputs_;
+  // GatewayHealth carries counts per period: the cumulative values at the previous one.
+  struct HealthBase {
+    std::uint64_t lines_accepted = 0, lines_rejected = 0, frames_dropped = 0, commands_rejected = 0;
+  } health_base_;
+};
+
+// The native CalibrationResult of a session report (all not-available without one); shared with
+// the profiles that carry the native messages on other identifiers.
+can::CalibrationResultMsg result_message(const PublishResult& r) noexcept;
+can::CalibrationStatusMsg status_message(const PublishStatus& s) noexcept;
+can::GatewayCommandAckMsg ack_message(const SendAck& a) noexcept;
+// The session event of a decoded native command frame (Command, or MalformedCommand).
+SessionEvent session_event(const can::CommandDecode& d) noexcept;
+
+}  // namespace cgw::gateway::profiles

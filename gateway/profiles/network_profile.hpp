@@ -1,0 +1,95 @@
+// A network profile: how the gateway appears on one kind of CAN network (its own native protocol,
+// NMEA 2000, J1939). A profile is a table of messages plus the network management that network
+// needs (address claim, requests), and it is pure: the wiring (gateway/gateway_app.cpp) feeds it
+// received frames, the pipeline's latest values and the calibration session's answers, each
+// with `now`, and performs what it returns — frames to send, commands for the session, an
+// address to persist. It never reads a clock or touches a socket, so tests drive it directly.
+//
+// What every profile guarantees: malformed or foreign frames change nothing; every command frame
+// addressed to the gateway becomes exactly one session event (so it gets exactly one answer);
+// a value without a fresh sample goes out as not-available, never as a repeat.
+//
+// Units: as in gateway/pipeline/carrier_outputs.hpp (degrees, microtesla, carrier frame); each
+// profile converts to its network's units (NMEA 2000: radians) in its own encoders.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <linux/can.h>
+
+#include "can/protocol_enums.hpp"
+#include "can/received_frame.hpp"
+#include "can/tx_queue.hpp"
+#include "gateway/calibration/calibration_session_actions.hpp"
+#include "gateway/calibration/calibration_session_events.hpp"
+#include "gateway/pipeline/carrier_outputs.hpp"
+
+namespace cgw::gateway::profiles {
+
+using Clock = std::chrono::steady_clock;
+
+struct OutgoingFrame {
+  can_frame frame{};
+  can::TxClass cls = can::TxClass::periodic;
+};
+
+// What the gateway knows at an instant, for the periodic messages. Counters are cumulative since
+// start-up (each profile reports them the way its network expects).
+struct GatewaySnapshot {
+  const std::optional<CarrierOutputs>* latest = nullptr;  // the pipeline's newest outputs
+  can::SensorState sensor_state = can::SensorState::no_data;
+  can::BusState bus_state = can::BusState::active;
+  can::CalibrationFileState calibration_file = can::CalibrationFileState::missing;
+  // The declination the heading output uses, when one is configured or was set by command.
+  std::optional<double> declination_east_deg;
+  std::chrono::seconds uptime{0};
+  std::uint64_t serial_lines_accepted = 0;
+  std::uint64_t serial_lines_rejected = 0;
+  std::uint64_t can_frames_dropped = 0;
+  std::uint64_t commands_rejected = 0;
+};
+
+// What a profile asks the wiring to do, in order.
+struct ProfileOutput {
+  std::vector<OutgoingFrame> frames;
+  std::vector<SessionEvent> session_events;     // Command / MalformedCommand from the bus
+  std::optional<std::uint8_t> persist_address;  // a newly claimed source address to keep
+  std::vector<std::string> log_info;            // state changes worth one log line each
+
+  void send(const can_frame& f, can::TxClass cls) { frames.push_back({f, cls}); }
+};
+
+class NetworkProfile {
+ public:
+  virtual ~NetworkProfile() = default;
+
+  virtual std::string_view name() const noexcept = 0;
+
+  // Kernel receive filters for the frames this profile consumes (commands, requests, claims).
+  virtual std::vector<can_filter> receive_filters() const = 0;
+
+  // Once, when the CAN transport is up (address claim starts here).
+  virtual void start(Clock::time_point now, ProfileOutput& out) = 0;
+
+  virtual void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) = 0;
+
+  // Time passes: periodic data and network-management timers. Call at next_wakeup().
+  virtual void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) = 0;
+  virtual Clock::time_point next_wakeup() const noexcept = 0;
+
+  // The calibration session's answers, in this network's messages. An ack goes to whoever sent
+  // the command it answers (on addressed networks).
+  virtual void on_ack(const SendAck& a, ProfileOutput& out) = 0;
+  virtual void on_status(const PublishStatus& s, ProfileOutput& out) = 0;
+  virtual void on_result(const PublishResult& r, ProfileOutput& out) = 0;
+
+  // One line for the start-up log: addresses, IDs.
+  virtual std::string describe() const = 0;
+};
+
+}  // namespace cgw::gateway::profiles
