@@ -74,45 +74,37 @@ std::uint32_t dbc_message_id(canid_t id) noexcept {
   return id & CAN_SFF_MASK;
 }
 
-std::string dbc_text(const IdScheme& ids) {
+std::string dbc_text(const DbcDocument& doc) {
   std::string out;
-  out += "VERSION \"compass-gateway native protocol " + std::string(kProtocolVersion) + "\"\n\n\n";
+  out += "VERSION \"" + doc.version + "\"\n\n\n";
   out +=
       "NS_ :\n\tNS_DESC_\n\tCM_\n\tBA_DEF_\n\tBA_\n\tVAL_\n\tBA_DEF_DEF_\n\tSIG_VALTYPE_\n\n"
       "BS_:\n\n";
-  out += "BU_: " + std::string(kGatewayNode) + " " + std::string(kToolNode) + "\n\n";
+  out += "BU_:";
+  for (const DbcNode& n : doc.nodes)
+    out += " " + std::string(n.name);
+  out += "\n\n";
 
-  for (const MessageSpec& m : kMessageCatalog) {
-    const std::uint32_t id = dbc_message_id(can_id(m.kind, ids));
+  for (const DbcMessage& m : doc.messages) {
+    const std::uint32_t id = dbc_message_id(m.can_id);
     out += "BO_ " + std::to_string(id) + " " + std::string(m.name) + ": " + std::to_string(m.dlc) +
-           " " + std::string(sender_node(m.sender)) + "\n";
+           " " + std::string(m.transmitter) + "\n";
     for (const SignalSpec& s : m.signals) {
       out += " SG_ " + std::string(s.name) + " : " + std::to_string(s.start_bit) + "|" +
              std::to_string(s.length) + "@1" + (s.is_signed ? "-" : "+") + " (" +
              shortest_decimal(s.scale) + "," + shortest_decimal(s.offset) + ") [" +
              shortest_decimal(s.minimum) + "|" + shortest_decimal(s.maximum) + "] \"" +
-             std::string(s.unit) + "\" " + std::string(receiver_node(m.sender)) + "\n";
+             std::string(s.unit) + "\" " + std::string(m.receiver) + "\n";
     }
     out += "\n";
   }
 
-  char scheme[160];
-  std::snprintf(scheme, sizeof scheme,
-                "%s identifiers, base 0x%X, node id %u: id = base + slot * 0x%X + node.",
-                ids.extended ? "Extended (29-bit)" : "Standard (11-bit)", ids.base_id,
-                static_cast<unsigned>(ids.node_id), ids.extended ? 0x100u : 0x10u);
-  out +=
-      "CM_ \"compass-gateway native CAN protocol, generated from the C++ message catalog "
-      "(can/message_catalog.hpp) by compass-decode --print-dbc; do not edit. " +
-      std::string(scheme) + " Multi-byte signals are little-endian; unused bits are 1.\";\n";
-  out += "CM_ BU_ " + std::string(kGatewayNode) +
-         " \"The compass gateway (compass-gateway daemon).\";\n";
-  out += "CM_ BU_ " + std::string(kToolNode) +
-         " \"A service tool or controller that commands calibrations.\";\n";
-  for (const MessageSpec& m : kMessageCatalog) {
-    const std::string id = std::to_string(dbc_message_id(can_id(m.kind, ids)));
-    out += "CM_ BO_ " + id + " \"" + std::string(m.comment) + " Slot " +
-           std::to_string(static_cast<unsigned>(m.kind)) + ".\";\n";
+  out += "CM_ \"" + doc.comment + "\";\n";
+  for (const DbcNode& n : doc.nodes)
+    out += "CM_ BU_ " + std::string(n.name) + " \"" + n.comment + "\";\n";
+  for (const DbcMessage& m : doc.messages) {
+    const std::string id = std::to_string(dbc_message_id(m.can_id));
+    out += "CM_ BO_ " + id + " \"" + m.comment + "\";\n";
     for (const SignalSpec& s : m.signals) {
       out += "CM_ SG_ " + id + " " + std::string(s.name) + " \"" + std::string(s.comment) +
              signal_rules(s) + "\";\n";
@@ -127,12 +119,14 @@ std::string dbc_text(const IdScheme& ids) {
       "BA_DEF_ SG_  \"GenSigStartValue\" INT -2147483648 2147483647;\n"
       "BA_DEF_DEF_  \"BusType\" \"CAN\";\n"
       "BA_DEF_DEF_  \"GenMsgCycleTime\" 0;\n"
-      "BA_DEF_DEF_  \"GenMsgCycleTimeFast\" 0;\n"
-      "BA_DEF_DEF_  \"VFrameFormat\" \"StandardCAN\";\n"
+      "BA_DEF_DEF_  \"GenMsgCycleTimeFast\" 0;\n";
+  out += doc.extended_by_default ? "BA_DEF_DEF_  \"VFrameFormat\" \"ExtendedCAN\";\n"
+                                 : "BA_DEF_DEF_  \"VFrameFormat\" \"StandardCAN\";\n";
+  out +=
       "BA_DEF_DEF_  \"GenSigStartValue\" 0;\n"
       "BA_ \"BusType\" \"CAN\";\n";
-  for (const MessageSpec& m : kMessageCatalog) {
-    const std::string id = std::to_string(dbc_message_id(can_id(m.kind, ids)));
+  for (const DbcMessage& m : doc.messages) {
+    const std::string id = std::to_string(dbc_message_id(m.can_id));
     if (m.cycle_time_ms != 0) {
       out += "BA_ \"GenMsgCycleTime\" BO_ " + id + " " + std::to_string(m.cycle_time_ms) + ";\n";
     }
@@ -140,21 +134,51 @@ std::string dbc_text(const IdScheme& ids) {
       out += "BA_ \"GenMsgCycleTimeFast\" BO_ " + id + " " + std::to_string(m.fast_cycle_time_ms) +
              ";\n";
     }
-    out += "BA_ \"VFrameFormat\" BO_ " + id + (ids.extended ? " 1;\n" : " 0;\n");
+    out += "BA_ \"VFrameFormat\" BO_ " + id + ((m.can_id & CAN_EFF_FLAG) != 0 ? " 1;\n" : " 0;\n");
   }
-  for (const MessageSpec& m : kMessageCatalog) {
-    const std::string id = std::to_string(dbc_message_id(can_id(m.kind, ids)));
+  for (const DbcMessage& m : doc.messages) {
+    const std::string id = std::to_string(dbc_message_id(m.can_id));
     for (const SignalSpec& s : m.signals) {
       out += "BA_ \"GenSigStartValue\" SG_ " + id + " " + std::string(s.name) + " " +
              std::to_string(s.not_available_raw) + ";\n";
     }
   }
-  for (const MessageSpec& m : kMessageCatalog) {
-    const std::uint32_t id = dbc_message_id(can_id(m.kind, ids));
+  for (const DbcMessage& m : doc.messages) {
+    const std::uint32_t id = dbc_message_id(m.can_id);
     for (const SignalSpec& s : m.signals)
       append_values(out, id, s);
   }
   return out;
+}
+
+std::string dbc_text(const IdScheme& ids) {
+  DbcDocument doc;
+  doc.version = "compass-gateway native protocol " + std::string(kProtocolVersion);
+  doc.nodes = {{kGatewayNode, "The compass gateway (compass-gateway daemon)."},
+               {kToolNode, "A service tool or controller that commands calibrations."}};
+  char scheme[160];
+  std::snprintf(scheme, sizeof scheme,
+                "%s identifiers, base 0x%X, node id %u: id = base + slot * 0x%X + node.",
+                ids.extended ? "Extended (29-bit)" : "Standard (11-bit)", ids.base_id,
+                static_cast<unsigned>(ids.node_id), ids.extended ? 0x100u : 0x10u);
+  doc.comment =
+      "compass-gateway native CAN protocol, generated from the C++ message catalog "
+      "(can/message_catalog.hpp) by compass-decode --print-dbc; do not edit. " +
+      std::string(scheme) + " Multi-byte signals are little-endian; unused bits are 1.";
+  doc.extended_by_default = false;
+  for (const MessageSpec& m : kMessageCatalog) {
+    doc.messages.push_back({.can_id = can_id(m.kind, ids),
+                            .name = m.name,
+                            .dlc = m.dlc,
+                            .transmitter = sender_node(m.sender),
+                            .receiver = receiver_node(m.sender),
+                            .cycle_time_ms = m.cycle_time_ms,
+                            .fast_cycle_time_ms = m.fast_cycle_time_ms,
+                            .comment = std::string(m.comment) + " Slot " +
+                                       std::to_string(static_cast<unsigned>(m.kind)) + ".",
+                            .signals = m.signals});
+  }
+  return dbc_text(doc);
 }
 
 }  // namespace cgw::can

@@ -6,7 +6,6 @@
 #include "can/signal_codec.hpp"
 
 namespace cgw::can {
-namespace {
 
 std::string signal_text(const SignalSpec& s, const SignalValue& v) {
   switch (v.status) {
@@ -25,8 +24,6 @@ std::string signal_text(const SignalSpec& s, const SignalValue& v) {
   if (!s.unit.empty()) out += " " + std::string(s.unit);
   return out;
 }
-
-}  // namespace
 
 std::string describe_frame(const can_frame& f, bool fd, const DecodeOptions& opt) {
   if (fd) return "CAN FD frame, not decoded (the native protocol is classic CAN)";

@@ -11,6 +11,8 @@
 
 #include "can/candump_format.hpp"
 #include "can/id_scheme.hpp"
+#include "can/signal_codec.hpp"
+#include "can/signal_spec.hpp"
 
 namespace cgw::can {
 
@@ -18,6 +20,10 @@ struct DecodeOptions {
   IdScheme ids;          // base ID and frame format; ids.node_id used only with !any_node
   bool any_node = true;  // decode every node's messages (several gateways on one bus)
 };
+
+// One signal's value as printed: physical value with the decimals of its resolution and its unit,
+// the VAL_ name of an enumeration, "NotAvailable", "out-of-range(raw N)".
+std::string signal_text(const SignalSpec& s, const SignalValue& v);
 
 std::string describe_frame(const can_frame& f, bool fd, const DecodeOptions& opt);
 
