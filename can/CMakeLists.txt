@@ -24,7 +24,7 @@ target_compile_definitions(cgw_can PUBLIC BOOST_ASIO_NO_DEPRECATED)
 # The wire layers of the network profiles, each in its own folder and library:
 #   netmgmt/   ISO 11783-5 / J1939-81 network management, pure (NAME, address claim, requests)
 #   nmea2000/  NMEA 2000 identifiers, fast packets, the PGNs the gateway sends and receives
-foreach(sub netmgmt nmea2000)
+foreach(sub netmgmt nmea2000 j1939)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
