@@ -46,13 +46,15 @@ add_library(cgw_gateway STATIC
   pipeline/sensor_mode_keeper.cpp
   profiles/make_profile.cpp
   profiles/native_profile.cpp
+  profiles/nmea2000_profile.cpp
   gateway_app.cpp
 )
 add_library(cgw::gateway ALIAS cgw_gateway)
 target_include_directories(cgw_gateway PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_gateway
-  PUBLIC cgw::calib cgw::can cgw::serial cgw::gateway_core
+  PUBLIC cgw::calib cgw::can cgw::netmgmt cgw::nmea2000 cgw::serial cgw::gateway_core
   PRIVATE cgw::warnings)
+target_compile_definitions(cgw_gateway PRIVATE CGW_VERSION="${PROJECT_VERSION}")
 
 add_executable(compass-gateway main.cpp)
 target_link_libraries(compass-gateway PRIVATE cgw::gateway cgw::warnings)

@@ -150,6 +150,11 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     const CarrierOutputs out = processor_.process(s);
     device_alarm_ = out.device_alarm;
     latest_ = out;
+    {
+      profiles::ProfileOutput po;
+      profile_->on_sample(out, out.sample_time, po);
+      perform(po);
+    }
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
       sensor_output_ = kind;
       run_session(SensorOutputChanged{kind});

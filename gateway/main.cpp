@@ -9,6 +9,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "can/dbc_writer.hpp"
+#include "can/nmea2000/n2k_dbc.hpp"
 #include "gateway/config/config_loader.hpp"
 #include "gateway/gateway_app.hpp"
 #include "gateway/logging/logging.hpp"
@@ -20,8 +21,10 @@ int main(int argc, char** argv) {
       "compensation and rotation calibration over CAN"};
   bool print_dbc = false;
   app.add_flag("--print-dbc", print_dbc,
-               "Print the DBC of the configured CAN identifiers (node id, base id, 11/29-bit) "
-               "and exit; with the defaults it is the shipped dbc/compass_gateway.dbc");
+               "Print the DBC of the configured profile and identifiers and exit: native (node "
+               "id, base id, 11/29-bit; with the defaults the shipped dbc/compass_gateway.dbc) "
+               "or nmea2000 (preferred address, manufacturer code; with the defaults the shipped "
+               "dbc/compass_gateway_nmea2000.dbc)");
   const ConfigOutcome outcome = load_config(app, argc, argv);
   if (const auto* err = std::get_if<ConfigError>(&outcome)) {
     std::cerr << "compass-gateway: " << err->message << "\n";
@@ -33,7 +36,13 @@ int main(int argc, char** argv) {
   }
   const GatewayConfig& config = std::get<GatewayConfig>(outcome);
   if (print_dbc) {
-    std::cout << cgw::can::dbc_text(id_scheme(config.can));
+    if (config.can.profile == ProfileKind::nmea2000) {
+      std::cout << cgw::can::n2k::n2k_dbc_text(config.nmea2000.preferred_address,
+                                               cgw::can::n2k::kDefaultToolAddress,
+                                               config.nmea2000.manufacturer_code);
+    } else {
+      std::cout << cgw::can::dbc_text(id_scheme(config.can));
+    }
     return 0;
   }
 

@@ -25,6 +25,11 @@ struct CarrierOutputs {
   std::optional<Eigen::Vector3d> field_body_uT;    // carrier frame, compensated
   std::optional<Eigen::Vector3d> field_sensor_uT;  // sensor frame, as measured (raw)
 
+  // Deviation of heading_deg still known but not applied (magnetic = heading + deviation, east
+  // positive): the committed in-plane iron's effect at this heading when iron correction is
+  // off. Unset when the iron correction is applied or there is no iron model.
+  std::optional<double> deviation_east_deg;
+
   bool compensated = false;    // the committed installation calibration was applied
   bool level_assumed = false;  // a field heading without tilt data: the carrier assumed level
   bool device_alarm = false;   // the device flagged its own reading unusable

@@ -1,5 +1,7 @@
 #include "gateway/pipeline/sample_processor.hpp"
 
+#include <cmath>
+
 #include "calib/attitude.hpp"
 
 namespace cgw::gateway {
@@ -21,6 +23,12 @@ void SampleProcessor::set_calibration(const std::optional<calib::CommittedCalibr
   cal_ = cal.value_or(calib::CommittedCalibration{});
   cal_.small_angle = (method == CompensationMethod::small_angle);
   compensator_ = calib::Compensator(cal_);
+  iron_compensator_.reset();
+  if (calibrated_ && cal_.in_plane_iron && !cal_.iron_correction_enabled) {
+    calib::CommittedCalibration with_iron = cal_;
+    with_iron.iron_correction_enabled = true;
+    iron_compensator_.emplace(with_iron);
+  }
 }
 
 void SampleProcessor::set_declination(double declination_east_deg) noexcept {
@@ -71,6 +79,11 @@ CarrierOutputs SampleProcessor::process(const serial::CompassSample& s) const no
     out.field_body_uT = cf.field_body;
     set_output_heading(out, cf.heading_magnetic_deg, serial::HeadingReference::magnetic);
     out.level_assumed = !cf.tilt_compensated;
+    if (iron_compensator_) {
+      const double corrected =
+          iron_compensator_->compensate(*s.field_sensor_uT, tilt, false).heading_magnetic_deg;
+      out.deviation_east_deg = std::remainder(corrected - cf.heading_magnetic_deg, 360.0);
+    }
     if (cf.carrier_tilt) {
       out.pitch_deg = cf.carrier_tilt->pitch_deg;
       out.roll_deg = cf.carrier_tilt->roll_deg;

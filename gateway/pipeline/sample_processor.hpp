@@ -50,6 +50,9 @@ class SampleProcessor {
   HeadingSettings settings_;
   calib::CommittedCalibration cal_{};
   calib::Compensator compensator_;
+  // With the committed in-plane iron applied, when it exists but the output does not apply it:
+  // the difference of the two headings is the deviation the gateway knows (NMEA 2000 127250).
+  std::optional<calib::Compensator> iron_compensator_;
   bool calibrated_ = false;
 };
 

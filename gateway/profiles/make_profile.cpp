@@ -1,6 +1,7 @@
 #include "gateway/profiles/make_profile.hpp"
 
 #include "gateway/profiles/native_profile.hpp"
+#include "gateway/profiles/nmea2000_profile.hpp"
 
 namespace cgw::gateway::profiles {
 
@@ -9,8 +10,7 @@ std::unique_ptr<NetworkProfile> make_profile(const GatewayConfig& config,
                                              Clock::time_point start) {
   switch (config.can.profile) {
     case ProfileKind::nmea2000:
-      (void)context;
-      break;
+      return std::make_unique<Nmea2000Profile>(config, context, start);
     case ProfileKind::native:
       break;
   }

@@ -22,6 +22,7 @@ class NativeProfile final : public NetworkProfile {
   std::vector<can_filter> receive_filters() const override;
   void start(Clock::time_point now, ProfileOutput& out) override;
   void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) override;
+  void on_sample(const CarrierOutputs&, Clock::time_point, ProfileOutput&) override {}
   void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
   Clock::time_point next_wakeup() const noexcept override;
   void on_ack(const SendAck& a, ProfileOutput& out) override;

@@ -22,6 +22,7 @@
 
 #include <linux/can.h>
 
+#include "can/j1939/j1939_message.hpp"
 #include "can/protocol_enums.hpp"
 #include "can/received_frame.hpp"
 #include "can/tx_queue.hpp"
@@ -54,12 +55,18 @@ struct GatewaySnapshot {
   std::uint64_t commands_rejected = 0;
 };
 
+// Which socket a profile speaks through: raw CAN frames (CAN_RAW), or parameter groups on the
+// kernel's J1939 stack (CAN_J1939), which does the transport protocol and address tracking.
+enum class TransportKind : std::uint8_t { raw, j1939 };
+
 // What a profile asks the wiring to do, in order.
 struct ProfileOutput {
-  std::vector<OutgoingFrame> frames;
-  std::vector<SessionEvent> session_events;     // Command / MalformedCommand from the bus
-  std::optional<std::uint8_t> persist_address;  // a newly claimed source address to keep
-  std::vector<std::string> log_info;            // state changes worth one log line each
+  std::vector<OutgoingFrame> frames;                     // raw profiles
+  std::vector<std::uint8_t> j1939_claims;                // J1939: claim this address (254: cannot)
+  std::vector<can::j1939::J1939Message> j1939_messages;  // J1939: send from our address
+  std::vector<SessionEvent> session_events;              // Command / MalformedCommand from the bus
+  std::optional<std::uint8_t> persist_address;           // a newly claimed source address to keep
+  std::vector<std::string> log_info;                     // state changes worth one log line each
 
   void send(const can_frame& f, can::TxClass cls) { frames.push_back({f, cls}); }
 };
@@ -70,6 +77,12 @@ class NetworkProfile {
 
   virtual std::string_view name() const noexcept = 0;
 
+  virtual TransportKind transport() const noexcept { return TransportKind::raw; }
+
+  // J1939 profiles: the NAME the socket is bound to, and the PGNs to receive.
+  virtual std::uint64_t j1939_name() const noexcept { return 0; }
+  virtual std::vector<std::uint32_t> j1939_receive_pgns() const { return {}; }
+
   // Kernel receive filters for the frames this profile consumes (commands, requests, claims).
   virtual std::vector<can_filter> receive_filters() const = 0;
 
@@ -77,6 +90,12 @@ class NetworkProfile {
   virtual void start(Clock::time_point now, ProfileOutput& out) = 0;
 
   virtual void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) = 0;
+
+  // A parameter group from the kernel's J1939 stack (J1939 profiles only).
+  virtual void on_j1939(const can::j1939::J1939Message&, Clock::time_point, ProfileOutput&) {}
+
+  // Every new pipeline output as it is produced (SIDs, the rate of turn), `now` = its time.
+  virtual void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) = 0;
 
   // Time passes: periodic data and network-management timers. Call at next_wakeup().
   virtual void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) = 0;
