@@ -34,9 +34,8 @@ constexpr std::uint32_t kPgnCalibrationResult = 65286;
 constexpr std::uint32_t kPgnCalibrationResultSigma = 65288;
 
 // Sorted, for 126464 and the request policy.
-constexpr std::array<std::uint32_t, 16> kTransmitPgns{
+constexpr std::array<std::uint32_t, 15> kTransmitPgns{
     n2k::kPgnIsoAcknowledgement,
-    n2k::kPgnIsoRequest,
     n2k::kPgnIsoAddressClaim,
     n2k::kPgnProprietaryAddressed,
     kPgnCompassField,

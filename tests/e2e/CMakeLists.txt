@@ -7,3 +7,11 @@ foreach(scenario E2eCalibration E2eHmr3300ModeSwitch E2eHmr3300Reconnect E2eComm
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()
+
+# The NMEA 2000 profile end to end: canboatjs decoding, address claim contests, calibration over
+# the proprietary PGNs.
+set(_e2e_n2k ${CMAKE_CURRENT_SOURCE_DIR}/test_nmea2000_e2e.py)
+foreach(scenario E2eN2kCanboatjs E2eN2kAddressClaim E2eN2kCalibration)
+  cgw_add_vcan_script_test(e2e_${scenario}
+    COMMAND /usr/bin/python3 -u ${_e2e_n2k} -v ${scenario} TIMEOUT 400 LABELS e2e)
+endforeach()
