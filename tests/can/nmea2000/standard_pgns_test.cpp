@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -76,7 +77,7 @@ TEST(N2kStandardPgns, HeadingIsReducedToOneTurn) {
   expect_near(heading(6.28315), 0.0, 5e-5);  // rounds past 6.2831: wraps to 0, not 6.2832
   expect_near(heading(6.2831), 6.2831, 5e-5);
   EXPECT_FALSE(heading(std::nan("")));
-  EXPECT_FALSE(heading(INFINITY));
+  EXPECT_FALSE(heading(std::numeric_limits<double>::infinity()));
 }
 
 TEST(N2kStandardPgns, SignedAnglesAreReducedToHalfTurns) {
