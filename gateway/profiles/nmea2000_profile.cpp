@@ -398,7 +398,9 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
       m.model_serial_code = n2k::ProductText(std::string_view(serial_code_));
       m.certification_level = 1;  // Level B; not certified: the field has no "none" (docs)
       m.load_equivalency = 1;
-      for (const can_frame& f : n2k::encode(m, route(), fast_packets_).view())
+      // Named: a range-for over .view() of the temporary would outlive the frames.
+      const n2k::FastPacketFrames frames = n2k::encode(m, route(), fast_packets_);
+      for (const can_frame& f : frames.view())
         out.send(f, can::TxClass::must_deliver);  // frames of one packet share an ID
       return;
     }
@@ -409,7 +411,8 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
             n2k::make_pgn_list(function, function == n2k::PgnListFunction::transmit
                                              ? std::span<const std::uint32_t>(kTransmitPgns)
                                              : std::span<const std::uint32_t>(kReceivePgns));
-        for (const can_frame& f : n2k::encode(m, route(to), fast_packets_).view())
+        const n2k::FastPacketFrames frames = n2k::encode(m, route(to), fast_packets_);
+        for (const can_frame& f : frames.view())
           out.send(f, can::TxClass::must_deliver);
       }
       return;
