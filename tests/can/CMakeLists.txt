@@ -47,8 +47,8 @@ cgw_add_script_test(compass_decode_cli_test
           ${PROJECT_SOURCE_DIR}
   LABELS can TIMEOUT 120)
 
-# Tests of the profile wire layers (can/netmgmt, can/nmea2000), one folder each.
-foreach(sub netmgmt nmea2000)
+# Tests of the profile wire layers (can/netmgmt, can/nmea2000, can/j1939), one folder each.
+foreach(sub netmgmt nmea2000 j1939)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,20 +1,24 @@
 // compass-decode: reads candump output (default or -L log format, any interface name) from a
 // file or stdin and prints every frame with its message name and decoded signals; frames that
-// are not messages of the profile are printed raw. Two profiles: native (default; the native
-// message catalog, can/message_catalog.hpp) and nmea2000 (the NMEA 2000 catalog,
+// are not messages of the profile are printed raw. Three profiles: native (default; the native
+// message catalog, can/message_catalog.hpp), nmea2000 (the NMEA 2000 catalog,
 // can/nmea2000/n2k_catalog.hpp: standard PGNs, the gateway's proprietary PGNs of
 // --manufacturer-code, address claims, and the fast packets 126996 and 126464 reassembled from
-// consecutive lines). Also prints the profile's DBC (--print-dbc) and compares a DBC file with it
-// (--check-dbc, used by the build).
+// consecutive lines) and j1939 (the J1939 catalog, can/j1939/j1939_catalog.hpp: 65256, 61459,
+// DM1/DM2, the native messages on their J1939 PGNs, BAM transfers reassembled). Also prints the
+// profile's DBC (--print-dbc) and compares a DBC file with it (--check-dbc, used by the build).
 //
 //   candump -L can0 | compass-decode
 //   compass-decode --node-id 3 candump-2026-01-01_120000.log
 //   compass-decode --print-dbc > dbc/compass_gateway.dbc
 //   candump -L can0 | compass-decode --profile nmea2000 [--manufacturer-code N]
 //   compass-decode --profile nmea2000 --print-dbc > dbc/compass_gateway_nmea2000.dbc
+//   candump -L can0 | compass-decode --profile j1939 [--gateway-address 128]
+//   compass-decode --profile j1939 --print-dbc > dbc/compass_gateway_j1939.dbc
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -23,8 +27,10 @@
 #include "can/candump_format.hpp"
 #include "can/dbc_writer.hpp"
 #include "can/id_scheme.hpp"
+#include "can/j1939/j1939_dbc.hpp"
 #include "can/nmea2000/n2k_dbc.hpp"
 #include "tools/compass-decode/frame_text.hpp"
+#include "tools/compass-decode/j1939_frame_text.hpp"
 #include "tools/compass-decode/n2k_frame_text.hpp"
 
 namespace {
@@ -38,11 +44,25 @@ constexpr const char* kRegenerateN2k =
     "or, from the source tree:\n"
     "  <build-dir>/bin/compass-decode --profile nmea2000 --print-dbc > "
     "dbc/compass_gateway_nmea2000.dbc";
+constexpr const char* kRegenerateJ1939 =
+    "cmake --build <build-dir> --target dbc-regenerate\n"
+    "or, from the source tree:\n"
+    "  <build-dir>/bin/compass-decode --profile j1939 --print-dbc > "
+    "dbc/compass_gateway_j1939.dbc";
+
+// Where a profile's DBC comes from, for the drift message.
+struct DbcSource {
+  const char* catalog;
+  const char* regenerate;
+};
+constexpr DbcSource kNativeDbc{"can/message_catalog.hpp", kRegenerateNative};
+constexpr DbcSource kN2kDbc{"can/nmea2000/n2k_catalog.hpp", kRegenerateN2k};
+constexpr DbcSource kJ1939Dbc{"can/j1939/j1939_catalog.hpp", kRegenerateJ1939};
 
 // Exit status 0 when `path` holds exactly `expected`, else 1 with the first difference.
-int check_dbc(const std::string& path, const std::string& expected, bool n2k) {
-  const char* catalog = n2k ? "can/nmea2000/n2k_catalog.hpp" : "can/message_catalog.hpp";
-  const char* regenerate = n2k ? kRegenerateN2k : kRegenerateNative;
+int check_dbc(const std::string& path, const std::string& expected, const DbcSource& source) {
+  const char* catalog = source.catalog;
+  const char* regenerate = source.regenerate;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     std::cerr << "compass-decode: cannot read " << path << "\n";
@@ -93,6 +113,39 @@ int decode_stream(std::istream& in, Describe describe) {
   return 0;
 }
 
+// --print-dbc / --write-dbc / --check-dbc of `dbc`; nullopt when none of them was asked for.
+std::optional<int> dbc_action(bool print_dbc, const std::string& write_path,
+                              const std::string& check_path, const std::string& dbc,
+                              const DbcSource& source) {
+  if (print_dbc) {
+    std::cout << dbc;
+    return 0;
+  }
+  if (!write_path.empty()) {
+    std::ofstream out(write_path, std::ios::binary | std::ios::trunc);
+    out << dbc;
+    if (!out.flush()) {
+      std::cerr << "compass-decode: cannot write " << write_path << "\n";
+      return 2;
+    }
+    return 0;
+  }
+  if (!check_path.empty()) return check_dbc(check_path, dbc, source);
+  return std::nullopt;
+}
+
+// `describe(record)` over the file `input`, or stdin for "-".
+template <class Describe>
+int decode_input(const std::string& input, Describe describe) {
+  if (input == "-") return decode_stream(std::cin, describe);
+  std::ifstream in(input);
+  if (!in) {
+    std::cerr << "compass-decode: cannot open " << input << "\n";
+    return 2;
+  }
+  return decode_stream(in, describe);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,8 +159,8 @@ int main(int argc, char** argv) {
   bool extended = false;
   std::string profile = "native";
   unsigned manufacturer_code = cgw::can::n2k::kDefaultManufacturerCode;
-  unsigned gateway_address = cgw::can::n2k::kDefaultGatewayAddress;
-  unsigned tool_address = cgw::can::n2k::kDefaultToolAddress;
+  unsigned gateway_address = 0;  // per profile: 35 (nmea2000), 128 (j1939)
+  unsigned tool_address = 0;     // per profile: 249
   app.add_option("file", input, "candump output (default or -L format); - for stdin")
       ->capture_default_str();
   app.add_flag("--print-dbc", print_dbc, "print the DBC generated from the message catalog");
@@ -120,18 +173,58 @@ int main(int argc, char** argv) {
                  "base CAN ID (default 0x500, or 0x18FF4000 with --extended); hex with 0x");
   app.add_flag("--extended", extended, "29-bit identifiers");
   app.add_option("--profile", profile,
-                 "native (the native protocol) or nmea2000 (NMEA 2000 PGNs and the gateway's "
-                 "proprietary PGNs)")
-      ->check(CLI::IsMember({"native", "nmea2000"}))
+                 "native (the native protocol), nmea2000 (NMEA 2000 PGNs and the gateway's "
+                 "proprietary PGNs) or j1939 (65256 VDS, 61459 SSI, DM1/DM2 and the native "
+                 "messages on Proprietary A/B; multi-frame DM1s arrive as TP.CM BAM + TP.DT "
+                 "frames and are reassembled from consecutive lines; connection-mode (RTS/CTS) "
+                 "transfers are not)")
+      ->check(CLI::IsMember({"native", "nmea2000", "j1939"}))
       ->capture_default_str();
   app.add_option("--manufacturer-code", manufacturer_code,
                  "nmea2000: manufacturer code of the gateway's proprietary PGNs (default 2046)");
   app.add_option("--gateway-address", gateway_address,
-                 "nmea2000: the gateway's source address (default 35): 61184 frames to it are "
-                 "commands, from it acks; the DBC's gateway address");
+                 "nmea2000, j1939: the gateway's source address (default 35 on nmea2000, 128 on "
+                 "j1939): 61184 frames to it are commands, from it acks; j1939: the native "
+                 "messages are decoded only from it; the DBC's gateway address");
   app.add_option("--tool-address", tool_address,
-                 "nmea2000: the service tool's address in the DBC (default 249)");
+                 "nmea2000, j1939: the service tool's address in the DBC (default 249)");
   CLI11_PARSE(app, argc, argv);
+
+  if (profile == "j1939") {
+    for (const char* other : {"--node-id", "--base-id", "--extended", "--manufacturer-code"}) {
+      if (app.count(other) > 0) {
+        std::cerr << "compass-decode: " << other << " is not used with --profile j1939\n";
+        return 2;
+      }
+    }
+    if (app.count("--gateway-address") == 0) {
+      gateway_address = cgw::can::j1939::kDefaultGatewayAddress;
+    }
+    if (app.count("--tool-address") == 0) tool_address = cgw::can::j1939::kDefaultToolAddress;
+    if (gateway_address > cgw::can::j1939::kMaxNodeAddress ||
+        tool_address > cgw::can::j1939::kMaxNodeAddress) {
+      std::cerr << "compass-decode: addresses must be 0..253\n";
+      return 2;
+    }
+    if (gateway_address == tool_address) {
+      std::cerr << "compass-decode: the gateway and the tool need different addresses\n";
+      return 2;
+    }
+    if (print_dbc || !write_path.empty() || !check_path.empty()) {
+      const std::string dbc = cgw::can::j1939::j1939_dbc_text(
+          static_cast<std::uint8_t>(gateway_address), static_cast<std::uint8_t>(tool_address));
+      return *dbc_action(print_dbc, write_path, check_path, dbc, kJ1939Dbc);
+    }
+    cgw::can::J1939FrameText text({static_cast<std::uint8_t>(gateway_address)});
+    return decode_input(
+        input, [&text](const cgw::can::CandumpRecord& r) { return text.describe_record(r); });
+  }
+  if (profile == "nmea2000") {
+    if (app.count("--gateway-address") == 0) {
+      gateway_address = cgw::can::n2k::kDefaultGatewayAddress;
+    }
+    if (app.count("--tool-address") == 0) tool_address = cgw::can::n2k::kDefaultToolAddress;
+  }
 
   if (profile == "nmea2000") {
     for (const char* native_only : {"--node-id", "--base-id", "--extended"}) {
@@ -152,37 +245,21 @@ int main(int argc, char** argv) {
     const std::string dbc = cgw::can::n2k::n2k_dbc_text(
         static_cast<std::uint8_t>(gateway_address), static_cast<std::uint8_t>(tool_address),
         static_cast<std::uint16_t>(manufacturer_code));
-    if (print_dbc) {
-      std::cout << dbc;
-      return 0;
-    }
-    if (!write_path.empty()) {
-      std::ofstream out(write_path, std::ios::binary | std::ios::trunc);
-      out << dbc;
-      if (!out.flush()) {
-        std::cerr << "compass-decode: cannot write " << write_path << "\n";
-        return 2;
-      }
-      return 0;
-    }
-    if (!check_path.empty()) return check_dbc(check_path, dbc, true);
+    if (const auto rc = dbc_action(print_dbc, write_path, check_path, dbc, kN2kDbc)) return *rc;
 
     cgw::can::N2kFrameText text({static_cast<std::uint16_t>(manufacturer_code),
                                  static_cast<std::uint8_t>(gateway_address)});
-    const auto describe = [&text](const cgw::can::CandumpRecord& r) {
-      return text.describe_record(r);
-    };
-    if (input == "-") return decode_stream(std::cin, describe);
-    std::ifstream in(input);
-    if (!in) {
-      std::cerr << "compass-decode: cannot open " << input << "\n";
-      return 2;
-    }
-    return decode_stream(in, describe);
+    return decode_input(
+        input, [&text](const cgw::can::CandumpRecord& r) { return text.describe_record(r); });
   }
-  for (const char* n2k_only : {"--manufacturer-code", "--gateway-address", "--tool-address"}) {
-    if (app.count(n2k_only) > 0) {
-      std::cerr << "compass-decode: " << n2k_only << " needs --profile nmea2000\n";
+  if (app.count("--manufacturer-code") > 0) {
+    std::cerr << "compass-decode: --manufacturer-code needs --profile nmea2000\n";
+    return 2;
+  }
+  for (const char* profile_only : {"--gateway-address", "--tool-address"}) {
+    if (app.count(profile_only) > 0) {
+      std::cerr << "compass-decode: " << profile_only
+                << " needs --profile nmea2000 or --profile j1939\n";
       return 2;
     }
   }
@@ -201,30 +278,12 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (print_dbc) {
-    std::cout << cgw::can::dbc_text(ids);
-    return 0;
+  if (print_dbc || !write_path.empty() || !check_path.empty()) {
+    return *dbc_action(print_dbc, write_path, check_path, cgw::can::dbc_text(ids), kNativeDbc);
   }
-  if (!write_path.empty()) {
-    std::ofstream out(write_path, std::ios::binary | std::ios::trunc);
-    out << cgw::can::dbc_text(ids);
-    if (!out.flush()) {
-      std::cerr << "compass-decode: cannot write " << write_path << "\n";
-      return 2;
-    }
-    return 0;
-  }
-  if (!check_path.empty()) return check_dbc(check_path, cgw::can::dbc_text(ids), false);
 
   const cgw::can::DecodeOptions opt{ids, node_id < 0};
-  const auto describe = [&opt](const cgw::can::CandumpRecord& r) {
+  return decode_input(input, [&opt](const cgw::can::CandumpRecord& r) {
     return cgw::can::describe_record(r, opt);
-  };
-  if (input == "-") return decode_stream(std::cin, describe);
-  std::ifstream in(input);
-  if (!in) {
-    std::cerr << "compass-decode: cannot open " << input << "\n";
-    return 2;
-  }
-  return decode_stream(in, describe);
+  });
 }

@@ -70,6 +70,6 @@ if "$decode" --manufacturer-code 5 </dev/null 2>"$work/e2"; then bad "--manufact
 else grep -q 'needs --profile nmea2000' "$work/e2" && ok "--manufacturer-code needs the profile" || bad "$(cat "$work/e2")"; fi
 if "$decode" --profile nmea2000 --manufacturer-code 2047 </dev/null 2>"$work/e3"; then bad "code 2047 accepted"
 else grep -q 'out of range' "$work/e3" && ok "--manufacturer-code 2047 refused" || bad "$(cat "$work/e3")"; fi
-if "$decode" --profile j1939 </dev/null 2>/dev/null; then bad "--profile j1939 accepted"
+if "$decode" --profile canopen </dev/null 2>/dev/null; then bad "--profile canopen accepted"
 else ok "unknown profile refused"; fi
 exit $fail
