@@ -44,6 +44,7 @@ add_library(cgw_gateway STATIC
   pipeline/reader_settings.cpp
   pipeline/sample_processor.cpp
   pipeline/sensor_mode_keeper.cpp
+  profiles/j1939_profile.cpp
   profiles/make_profile.cpp
   profiles/native_profile.cpp
   profiles/nmea2000_profile.cpp
@@ -52,7 +53,7 @@ add_library(cgw_gateway STATIC
 add_library(cgw::gateway ALIAS cgw_gateway)
 target_include_directories(cgw_gateway PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_gateway
-  PUBLIC cgw::calib cgw::can cgw::netmgmt cgw::nmea2000 cgw::serial cgw::gateway_core
+  PUBLIC cgw::calib cgw::can cgw::j1939 cgw::netmgmt cgw::nmea2000 cgw::serial cgw::gateway_core
   PRIVATE cgw::warnings)
 target_compile_definitions(cgw_gateway PRIVATE CGW_VERSION="${PROJECT_VERSION}")
 

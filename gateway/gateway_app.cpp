@@ -13,6 +13,7 @@
 #include <boost/asio/thread_pool.hpp>
 
 #include "calib/estimate.hpp"
+#include "can/j1939/j1939_transport.hpp"
 #include "can/socket_can_transport.hpp"
 #include "gateway/calibration/calibration_session.hpp"
 #include "gateway/config/settings_from_config.hpp"
@@ -76,13 +77,24 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     session_.emplace(session_settings(config_), std::move(start), Clock::now());
 
     auto self = shared_from_this();
-    can::TransportConfig tc;
-    tc.interface = config_.can.interface;
-    tc.filters = profile_->receive_filters();
-    can_.emplace(
-        io_.get_executor(), tc, [self](const can::ReceivedFrame& f) { self->on_frame(f); },
-        [self](can::BusState s) { self->on_bus_state(s); });
-    can_->start();  // throws on misconfiguration: no CAN in the kernel, no such interface
+    // Throws on misconfiguration: no CAN (or no J1939) in the kernel, no such interface.
+    if (profile_->transport() == profiles::TransportKind::j1939) {
+      can::j1939::J1939TransportConfig jc;
+      jc.interface = config_.can.interface;
+      jc.name = profile_->j1939_name();
+      jc.pgns = profile_->j1939_receive_pgns();
+      j1939_.emplace(io_.get_executor(), jc,
+                     [self](const can::j1939::J1939Message& m) { self->on_j1939(m); });
+      j1939_->start();
+    } else {
+      can::TransportConfig tc;
+      tc.interface = config_.can.interface;
+      tc.filters = profile_->receive_filters();
+      can_.emplace(
+          io_.get_executor(), tc, [self](const can::ReceivedFrame& f) { self->on_frame(f); },
+          [self](can::BusState s) { self->on_bus_state(s); });
+      can_->start();
+    }
 
     serial::ReaderCallbacks cb;
     cb.on_sample = [self](const serial::CompassSample& s) { self->on_sample(s); };
@@ -183,6 +195,12 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   void on_frame(const can::ReceivedFrame& rf) {
     profiles::ProfileOutput out;
     profile_->on_frame(rf, Clock::now(), out);
+    perform(out);
+  }
+
+  void on_j1939(const can::j1939::J1939Message& m) {
+    profiles::ProfileOutput out;
+    profile_->on_j1939(m, Clock::now(), out);
     perform(out);
   }
 
@@ -333,6 +351,12 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   void perform(profiles::ProfileOutput& out) {
     for (const profiles::OutgoingFrame& f : out.frames)
       if (can_) can_->send(f.frame, f.cls);
+    if (j1939_) {
+      for (std::uint8_t address : out.j1939_claims)
+        j1939_->claim(address);
+      for (const can::j1939::J1939Message& m : out.j1939_messages)
+        j1939_->send(m);
+    }
     for (const std::string& line : out.log_info)
       log_->info("{}", line);
     if (out.persist_address) persist_address(*out.persist_address);
@@ -367,7 +391,6 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   profiles::GatewaySnapshot snapshot() const {
     const serial::ReaderCounters rc = reader_->counters();
-    const can::TransportCounters tc = can_->counters();
     profiles::GatewaySnapshot g;
     g.latest = &latest_;
     g.sensor_state = sensor_state(link_, device_alarm_);
@@ -377,7 +400,17 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     g.uptime = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_);
     g.serial_lines_accepted = rc.lines_accepted;
     g.serial_lines_rejected = rc.rejected_total();
-    g.can_frames_dropped = tc.frames_not_sent();
+    g.can_frames_dropped = can_ ? can_->counters().frames_not_sent()
+                                : j1939_->counters().dropped + j1939_->counters().not_claimed;
+    if (session_ && session_->state().active) {
+      const CalibrationRecord& a = *session_->state().active;
+      g.calibration_active = true;
+      g.calibration_poor = a.quality == calib::Quality::poor;
+      if (a.committed_at) {
+        g.calibration_age = std::chrono::duration_cast<std::chrono::seconds>(
+            std::chrono::system_clock::now() - *a.committed_at);
+      }
+    }
     g.commands_rejected = commands_rejected_;
     return g;
   }
@@ -402,6 +435,13 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     session_timer_.cancel();
     signals_.cancel();
     if (reader_) reader_->stop();
+    if (j1939_) {
+      j1939_->drain(kShutdownDrainLimit, [self = shared_from_this()](std::size_t left) {
+        if (left > 0) self->log_->warn("shutdown: {} J1939 message(s) not sent, dropped", left);
+        self->close_down();
+      });
+      return;
+    }
     if (!can_) return close_down();
     // Frames already queued (the ack and CalibrationStatus of a commit that has just completed)
     // get a bounded time to reach a congested bus before the socket closes.
@@ -416,6 +456,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   void close_down() {
     if (can_) can_->stop();
+    if (j1939_) j1939_->stop();
     worker_.join();
     log_->info("compass-gateway: stopped");
   }
@@ -437,7 +478,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   boost::asio::signal_set signals_;
   boost::asio::thread_pool worker_;
   std::optional<CalibrationSession> session_;
-  std::optional<can::SocketCanTransport> can_;
+  std::optional<can::SocketCanTransport> can_;       // raw profiles
+  std::optional<can::j1939::J1939Transport> j1939_;  // the J1939 profile
   std::optional<serial::SerialReader> reader_;
 
   serial::LinkState link_ = serial::LinkState::disconnected;

@@ -9,6 +9,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "can/dbc_writer.hpp"
+#include "can/j1939/j1939_dbc.hpp"
 #include "can/nmea2000/n2k_dbc.hpp"
 #include "gateway/config/config_loader.hpp"
 #include "gateway/gateway_app.hpp"
@@ -23,8 +24,9 @@ int main(int argc, char** argv) {
   app.add_flag("--print-dbc", print_dbc,
                "Print the DBC of the configured profile and identifiers and exit: native (node "
                "id, base id, 11/29-bit; with the defaults the shipped dbc/compass_gateway.dbc) "
-               "or nmea2000 (preferred address, manufacturer code; with the defaults the shipped "
-               "dbc/compass_gateway_nmea2000.dbc)");
+               "nmea2000 (preferred address, manufacturer code; with the defaults the shipped "
+               "dbc/compass_gateway_nmea2000.dbc) or j1939 (preferred address; with the defaults "
+               "dbc/compass_gateway_j1939.dbc)");
   const ConfigOutcome outcome = load_config(app, argc, argv);
   if (const auto* err = std::get_if<ConfigError>(&outcome)) {
     std::cerr << "compass-gateway: " << err->message << "\n";
@@ -36,7 +38,11 @@ int main(int argc, char** argv) {
   }
   const GatewayConfig& config = std::get<GatewayConfig>(outcome);
   if (print_dbc) {
-    if (config.can.profile == ProfileKind::nmea2000) {
+    if (config.can.profile == ProfileKind::j1939) {
+      // The service tool's address in the DBC must differ from the gateway's.
+      const std::uint8_t a = config.j1939.preferred_address;
+      std::cout << cgw::can::j1939::j1939_dbc_text(a, a == 249 ? 250 : 249);
+    } else if (config.can.profile == ProfileKind::nmea2000) {
       std::cout << cgw::can::n2k::n2k_dbc_text(config.nmea2000.preferred_address,
                                                cgw::can::n2k::kDefaultToolAddress,
                                                config.nmea2000.manufacturer_code);

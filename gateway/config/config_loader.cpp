@@ -348,7 +348,8 @@ std::vector<KeySpec> make_specs() {
   // [can]
   k.push_back(enum_key<ProfileKind>(
       "can.profile", "--profile",
-      "How the gateway appears on the bus: its native protocol, or an NMEA 2000 node",
+      "How the gateway appears on the bus: its native protocol, an NMEA 2000 node, or a J1939 "
+      "ECU",
       [](auto& c) -> auto& { return c.can.profile; }));
   k.push_back(text_key(
       "can.interface", "--can", "SocketCAN interface",
@@ -464,6 +465,73 @@ std::vector<KeySpec> make_specs() {
            &Nmea2000Settings::field_hz, kMinRateHz);
   n2k_rate("heartbeat_hz", "--n2k-heartbeat-rate", "126993 Heartbeat rate, Hz (1/60 = 60 s)",
            &Nmea2000Settings::heartbeat_hz, 1.0 / 655.0);
+
+  // [j1939]
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.preferred_address", "--j1939-address",
+      "Source address to claim first (the last claimed one, kept, is tried before it)",
+      [](auto& c) -> auto& { return c.j1939.preferred_address; }, 0, 253));
+  {
+    KeySpec s{"j1939.identity_number",
+              "--j1939-identity-number",
+              Kind::integer,
+              "INT",
+              "NAME identity number, 21 bits (unset: derived from /etc/machine-id and the serial "
+              "device)",
+              {},
+              {}};
+    s.set = [](C& c, const Value& v) -> std::optional<std::string> {
+      const auto i = std::get<std::int64_t>(v);
+      if (i < 0 || i > 0x1FFFFF) return std::string("out of range [0, 2097151]");
+      c.j1939.identity_number = static_cast<std::uint32_t>(i);
+      return std::nullopt;
+    };
+    s.show = [](const C& c) {
+      return c.j1939.identity_number ? std::to_string(*c.j1939.identity_number) : std::string{};
+    };
+    k.push_back(std::move(s));
+  }
+  k.push_back(integer_key<std::uint16_t>(
+      "j1939.manufacturer_code", "--j1939-manufacturer-code",
+      "NAME manufacturer code, 11 bits (2046: unregistered)",
+      [](auto& c) -> auto& { return c.j1939.manufacturer_code; }, 0, 2047));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.industry_group", "--j1939-industry-group", "NAME industry group (3 bits)",
+      [](auto& c) -> auto& { return c.j1939.industry_group; }, 0, 7));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.vehicle_system", "--j1939-vehicle-system", "NAME vehicle system (7 bits)",
+      [](auto& c) -> auto& { return c.j1939.vehicle_system; }, 0, 127));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.vehicle_system_instance", "--j1939-vehicle-system-instance",
+      "NAME vehicle system instance (4 bits)",
+      [](auto& c) -> auto& { return c.j1939.vehicle_system_instance; }, 0, 15));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.function", "--j1939-function", "NAME function (8 bits)",
+      [](auto& c) -> auto& { return c.j1939.function; }, 0, 255));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.function_instance", "--j1939-function-instance", "NAME function instance (5 bits)",
+      [](auto& c) -> auto& { return c.j1939.function_instance; }, 0, 31));
+  k.push_back(integer_key<std::uint8_t>(
+      "j1939.ecu_instance", "--j1939-ecu-instance", "NAME ECU instance (3 bits)",
+      [](auto& c) -> auto& { return c.j1939.ecu_instance; }, 0, 7));
+  k.push_back(bool_key(
+      "j1939.arbitrary_address_capable", "--j1939-arbitrary-address",
+      "Move to another address (128..247) when the claim is lost",
+      [](auto& c) -> auto& { return c.j1939.arbitrary_address_capable; }));
+  k.push_back(bool_key(
+      "j1939.accept_commanded_address", "--j1939-accept-commanded-address",
+      "Obey PGN 65240 Commanded Address",
+      [](auto& c) -> auto& { return c.j1939.accept_commanded_address; }));
+  k.push_back(number_key(
+      "j1939.vds_hz", "--j1939-vds-rate", "65256 Vehicle Direction/Speed rate, Hz",
+      [](auto& c) -> auto& { return c.j1939.vds_hz; }, kMinRateHz, kMaxRateHz, false));
+  k.push_back(number_key(
+      "j1939.ssi_hz", "--j1939-ssi-rate", "61459 Slope Sensor Information rate, Hz",
+      [](auto& c) -> auto& { return c.j1939.ssi_hz; }, kMinRateHz, kMaxRateHz, false));
+  k.push_back(integer_key<std::uint32_t>(
+      "j1939.calibration_stale_days", "--j1939-calibration-stale-days",
+      "A calibration older than this raises the no-calibration DTC (0: never)",
+      [](auto& c) -> auto& { return c.j1939.calibration_stale_days; }, 0, 36500));
 
   // [output]
   k.push_back(enum_key<can::HeadingReference>(

@@ -34,6 +34,7 @@ struct EnumNames<ProfileKind> {
   static constexpr std::array names{
       std::pair{ProfileKind::native, std::string_view{"native"}},
       std::pair{ProfileKind::nmea2000, std::string_view{"nmea2000"}},
+      std::pair{ProfileKind::j1939, std::string_view{"j1939"}},
   };
 };
 

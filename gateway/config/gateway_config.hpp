@@ -62,9 +62,9 @@ struct SerialSettings {
   friend bool operator==(const SerialSettings&, const SerialSettings&) = default;
 };
 
-// How the gateway appears on the bus (gateway/profiles/): its own native protocol, or as an
-// NMEA 2000 node (docs/nmea2000.md).
-enum class ProfileKind : std::uint8_t { native, nmea2000 };
+// How the gateway appears on the bus (gateway/profiles/): its own native protocol, as an
+// NMEA 2000 node (docs/nmea2000.md), or as a J1939 ECU (docs/j1939.md).
+enum class ProfileKind : std::uint8_t { native, nmea2000, j1939 };
 
 struct CanSettings {
   ProfileKind profile = ProfileKind::native;
@@ -156,6 +156,27 @@ struct Nmea2000Settings {
   friend bool operator==(const Nmea2000Settings&, const Nmea2000Settings&) = default;
 };
 
+// [j1939]: the NAME, the address and the rates of the J1939 profile (docs/j1939.md). The native
+// messages it also sends keep their [rates].
+struct J1939Settings {
+  std::uint8_t preferred_address = 128;  // 0..253; the last claimed address, kept, wins over it
+  std::optional<std::uint32_t> identity_number;  // 21 bits; unset: derived as for NMEA 2000
+  std::uint16_t manufacturer_code = kUnregisteredManufacturerCode;  // 11 bits
+  std::uint8_t industry_group = 0;             // 3 bits: 0 global, 1 on-highway, 2 agriculture, ...
+  std::uint8_t vehicle_system = 0;             // 7 bits
+  std::uint8_t vehicle_system_instance = 0;    // 4 bits
+  std::uint8_t function = 130;                 // 8 bits
+  std::uint8_t function_instance = 0;          // 5 bits
+  std::uint8_t ecu_instance = 0;               // 3 bits
+  bool arbitrary_address_capable = true;       // may move to another address in 128..247
+  bool accept_commanded_address = false;       // obey PGN 65240 Commanded Address
+  double vds_hz = 10.0;                        // 65256 Vehicle Direction/Speed
+  double ssi_hz = 10.0;                        // 61459 Slope Sensor Information
+  std::uint32_t calibration_stale_days = 365;  // older: the "no calibration" DTC; 0 = never
+
+  friend bool operator==(const J1939Settings&, const J1939Settings&) = default;
+};
+
 struct LogSettings {
   LogLevel level = LogLevel::info;
 
@@ -169,6 +190,7 @@ struct GatewayConfig {
   OutputSettings output;
   CalibrationSettings calibration;
   Nmea2000Settings nmea2000;
+  J1939Settings j1939;
   LogSettings log;
 
   friend bool operator==(const GatewayConfig&, const GatewayConfig&) = default;

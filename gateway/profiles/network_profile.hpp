@@ -49,6 +49,10 @@ struct GatewaySnapshot {
   // The declination the heading output uses, when one is configured or was set by command.
   std::optional<double> declination_east_deg;
   std::chrono::seconds uptime{0};
+  // The active calibration: none (uncompensated), its quality and age when committed.
+  bool calibration_active = false;
+  bool calibration_poor = false;
+  std::optional<std::chrono::seconds> calibration_age;
   std::uint64_t serial_lines_accepted = 0;
   std::uint64_t serial_lines_rejected = 0;
   std::uint64_t can_frames_dropped = 0;

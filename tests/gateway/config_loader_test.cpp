@@ -291,6 +291,34 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "4",
       "--n2k-heartbeat-rate",
       "0.1",
+      "--j1939-address",
+      "140",
+      "--j1939-identity-number",
+      "777",
+      "--j1939-manufacturer-code",
+      "100",
+      "--j1939-industry-group",
+      "1",
+      "--j1939-vehicle-system",
+      "12",
+      "--j1939-vehicle-system-instance",
+      "2",
+      "--j1939-function",
+      "131",
+      "--j1939-function-instance",
+      "4",
+      "--j1939-ecu-instance",
+      "5",
+      "--j1939-arbitrary-address",
+      "false",
+      "--j1939-accept-commanded-address",
+      "true",
+      "--j1939-vds-rate",
+      "5",
+      "--j1939-ssi-rate",
+      "20",
+      "--j1939-calibration-stale-days",
+      "30",
   }));
   GatewayConfig e;
   e.serial.device = "/dev/serial/by-id/usb-X";
@@ -335,9 +363,23 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.nmea2000.variation_hz = 0.5;
   e.nmea2000.field_hz = 4.0;
   e.nmea2000.heartbeat_hz = 0.1;
+  e.j1939.preferred_address = 140;
+  e.j1939.identity_number = 777;
+  e.j1939.manufacturer_code = 100;
+  e.j1939.industry_group = 1;
+  e.j1939.vehicle_system = 12;
+  e.j1939.vehicle_system_instance = 2;
+  e.j1939.function = 131;
+  e.j1939.function_instance = 4;
+  e.j1939.ecu_instance = 5;
+  e.j1939.arbitrary_address_capable = false;
+  e.j1939.accept_commanded_address = true;
+  e.j1939.vds_hz = 5.0;
+  e.j1939.ssi_hz = 20.0;
+  e.j1939.calibration_stale_days = 30;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 47u);
+  EXPECT_EQ(config_keys().size(), 61u);
 }
 
 struct BadValue {

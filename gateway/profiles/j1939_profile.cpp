@@ -1,0 +1,376 @@
+#include "gateway/profiles/j1939_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "can/j1939/diagnostics.hpp"
+#include "can/j1939/native_payloads.hpp"
+#include "can/j1939/standard_pgns.hpp"
+#include "can/netmgmt/constants.hpp"
+#include "can/netmgmt/iso_name.hpp"
+#include "can/netmgmt/request_policy.hpp"
+#include "gateway/profiles/native_profile.hpp"
+
+namespace cgw::gateway::profiles {
+
+namespace j = can::j1939;
+namespace nm = can::netmgmt;
+
+namespace {
+
+constexpr std::uint32_t kPgnAcknowledgement = 59392;
+constexpr std::uint32_t kPgnRequest = 59904;
+constexpr std::uint32_t kPgnAddressClaim = 60928;
+constexpr std::uint32_t kPgnProprietaryA = 61184;
+constexpr std::uint32_t kPgnCommandedAddress = 65240;
+
+constexpr std::uint32_t u(auto pgn) {
+  return static_cast<std::uint32_t>(pgn);
+}
+
+Clock::duration period_of(double hz) {
+  if (!(hz > 0.0)) return Clock::duration::zero();
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
+}
+
+std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
+  const RateSettings& r = c.rates;
+  return {
+      {65256, period_of(c.j1939.vds_hz), true},
+      {61459, period_of(c.j1939.ssi_hz), true},
+      {0xFF40, period_of(r.compass_heading_hz), true},
+      {0xFF41, period_of(r.compass_field_hz), true},
+      {0xFF42, period_of(r.compass_field_raw_hz), c.output.raw_field},
+      {0xFF47, period_of(r.gateway_health_hz), true},
+      {65226, std::chrono::seconds(1), true},  // DM1: once a second, J1939-73
+  };
+}
+
+std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {
+  const std::uint64_t d = now >= before ? now - before : 0;
+  return static_cast<std::uint32_t>(std::min<std::uint64_t>(d, 254));
+}
+
+bool sensor_live(can::SensorState s) {
+  return s == can::SensorState::ok || s == can::SensorState::device_alarm;
+}
+
+}  // namespace
+
+std::uint64_t j1939_ecu_name(const J1939Settings& s, std::string_view stable_identity) noexcept {
+  nm::IsoName n;
+  n.identity_number = s.identity_number.value_or(nm::identity_number_from(stable_identity));
+  n.manufacturer_code = s.manufacturer_code;
+  n.ecu_instance = s.ecu_instance;
+  n.function_instance = s.function_instance;
+  n.function = s.function;
+  n.vehicle_system = s.vehicle_system;
+  n.vehicle_system_instance = s.vehicle_system_instance;
+  n.industry_group = s.industry_group;
+  n.arbitrary_address_capable = s.arbitrary_address_capable;
+  return nm::pack(n);
+}
+
+J1939Profile::J1939Profile(const GatewayConfig& config, const ProfileContext& context,
+                           Clock::time_point start)
+    : name_(j1939_ecu_name(config.j1939, context.stable_identity)),
+      stale_days_(config.j1939.calibration_stale_days),
+      claimer_(nm::ClaimSettings{
+          .name = name_,
+          .preferred_address = context.kept_address.value_or(config.j1939.preferred_address),
+          .candidates = nm::kJ1939SelfConfigurable,
+          .accept_commanded_address = config.j1939.accept_commanded_address}),
+      tx_(tx_table(config), start) {}
+
+std::vector<std::uint32_t> J1939Profile::j1939_receive_pgns() const {
+  return {kPgnRequest, kPgnAddressClaim, kPgnProprietaryA, kPgnCommandedAddress,
+          kPgnAcknowledgement};
+}
+
+void J1939Profile::start(Clock::time_point now, ProfileOutput& out) {
+  run_claimer(nm::Start{}, now, out);
+}
+
+void J1939Profile::run_claimer(const nm::ClaimEvent& e, Clock::time_point now, ProfileOutput& out) {
+  for (const nm::ClaimAction& a : claimer_.handle(e, now)) {
+    if (const auto* claim = std::get_if<nm::SendAddressClaim>(&a)) {
+      out.j1939_claims.push_back(claim->source_address);
+    } else if (std::holds_alternative<nm::SendCannotClaim>(a)) {
+      out.j1939_claims.push_back(nm::kNullAddress);
+      out.log_info.push_back(
+          "j1939: cannot claim an address (every candidate is held by a lower NAME); sending no "
+          "data");
+    } else if (const auto* changed = std::get_if<nm::AddressChanged>(&a)) {
+      if (changed->address) {
+        out.persist_address = *changed->address;
+        out.log_info.push_back("j1939: source address " + std::to_string(*changed->address) +
+                               " claimed; every PGN is sent from it, commands are taken to it");
+      } else {
+        out.log_info.push_back("j1939: source address lost to a lower NAME; claiming another");
+      }
+    }
+  }
+}
+
+void J1939Profile::on_j1939(const j::J1939Message& m, Clock::time_point now, ProfileOutput& out) {
+  const std::optional<std::uint8_t> own = claimer_.address();
+  switch (m.pgn) {
+    case kPgnAddressClaim:
+      if (m.size == 8) {
+        std::uint64_t name = 0;
+        for (std::size_t i = 0; i < 8; ++i)
+          name |= std::uint64_t{m.data[i]} << (8 * i);
+        run_claimer(nm::ClaimReceived{m.source, name}, now, out);
+      }
+      return;
+    case kPgnRequest:
+      if (m.size >= 3) {
+        const std::uint32_t pgn = std::uint32_t{m.data[0]} | (std::uint32_t{m.data[1]} << 8) |
+                                  (std::uint32_t{m.data[2] & 0x03u} << 16);
+        on_request(pgn, m.source, m.destination, now, out);
+      }
+      return;
+    case kPgnCommandedAddress:
+      if (m.size >= 9) {
+        std::uint64_t target = 0;
+        for (std::size_t i = 0; i < 8; ++i)
+          target |= std::uint64_t{m.data[i]} << (8 * i);
+        run_claimer(nm::CommandedAddress{target, m.data[8]}, now, out);
+      }
+      return;
+    case kPgnProprietaryA: {
+      if (!own || m.destination != *own) return;
+      const can::CommandDecode d = j::decode_native_command(m.payload());
+      if (!d.is_command()) return;
+      reply_to_ = m.source;
+      out.session_events.push_back(session_event(d));
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+void J1939Profile::on_request(std::uint32_t pgn, std::uint8_t requester, std::uint8_t destination,
+                              Clock::time_point now, ProfileOutput& out) {
+  if (pgn == kPgnAddressClaim) {
+    run_claimer(nm::RequestForAddressClaim{destination}, now, out);
+    return;
+  }
+  static constexpr std::array<std::uint32_t, 11> kRequestable{
+      kPgnAddressClaim, 61459, 0xFF40, 0xFF41, 0xFF42, 0xFF45, 0xFF46, 0xFF47, 65226, 65227, 65256};
+  const nm::RequestDecision d =
+      nm::decide_request(pgn, destination, claimer_.address(), kRequestable);
+  if (std::holds_alternative<nm::Ignore>(d)) return;
+  if (std::holds_alternative<nm::Nack>(d)) {
+    // J1939-21 Acknowledgement: control 1 (NACK), group function 0xFF, reserved, the address
+    // that asked, the PGN.
+    const std::array<std::uint8_t, 8> nack{1,
+                                           0xFF,
+                                           0xFF,
+                                           0xFF,
+                                           requester,
+                                           static_cast<std::uint8_t>(pgn & 0xFF),
+                                           static_cast<std::uint8_t>((pgn >> 8) & 0xFF),
+                                           static_cast<std::uint8_t>((pgn >> 16) & 0x03)};
+    send(kPgnAcknowledgement, 6, j::kGlobalAddress, nack, out);
+    return;
+  }
+  GatewaySnapshot empty;
+  send_pgn(pgn, last_snapshot_ ? *last_snapshot_ : empty, requester, now, out);
+}
+
+void J1939Profile::on_sample(const CarrierOutputs& o, Clock::time_point, ProfileOutput&) {
+  if (o.pitch_deg) pitch_rate_.add(*o.pitch_deg, o.sample_time);
+}
+
+void J1939Profile::update_faults(const GatewaySnapshot& g, ProfileOutput& out) {
+  DtcTracker::Conditions c{};
+  c[static_cast<std::size_t>(Fault::compass_disconnected)] =
+      g.sensor_state == can::SensorState::disconnected;
+  c[static_cast<std::size_t>(Fault::compass_no_data)] = g.sensor_state == can::SensorState::no_data;
+  c[static_cast<std::size_t>(Fault::compass_fault)] =
+      g.sensor_state == can::SensorState::device_alarm;
+  c[static_cast<std::size_t>(Fault::calibration_file_bad)] =
+      g.calibration_file == can::CalibrationFileState::corrupt;
+  c[static_cast<std::size_t>(Fault::calibration_other)] =
+      g.calibration_file == can::CalibrationFileState::other_sensor;
+  const bool stale = stale_days_ > 0 && g.calibration_age &&
+                     *g.calibration_age > std::chrono::hours(24) * stale_days_;
+  c[static_cast<std::size_t>(Fault::no_calibration)] = !g.calibration_active || stale;
+  c[static_cast<std::size_t>(Fault::calibration_poor)] = g.calibration_active && g.calibration_poor;
+  // Dropping: frames were lost since the previous check (a one-second window).
+  c[static_cast<std::size_t>(Fault::can_tx_dropping)] =
+      dropped_seen_valid_ && g.can_frames_dropped > frames_dropped_seen_;
+  frames_dropped_seen_ = g.can_frames_dropped;
+  dropped_seen_valid_ = true;
+  if (dtcs_.update(c)) {
+    std::string line = "j1939: active DTCs now:";
+    bool any = false;
+    for (std::size_t i = 0; i < kFaultCount; ++i) {
+      const Fault f = static_cast<Fault>(i);
+      if (!dtcs_.active(f)) continue;
+      const FaultCode fc = fault_code(f);
+      line += " " + std::to_string(fc.spn) + "/" + std::to_string(fc.fmi) + " (" +
+              std::string(fc.text) + ")";
+      any = true;
+    }
+    if (!any) line += " none";
+    out.log_info.push_back(line);
+  }
+}
+
+void J1939Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
+  last_snapshot_ = g;
+  run_claimer(nm::Tick{}, now, out);
+  const auto due = tx_.due(now);
+  if (g.latest && *g.latest) outputs_.update(**g.latest);
+  if (!claimer_.may_send_data()) return;
+  for (std::uint32_t pgn : due)
+    send_pgn(pgn, g, j::kGlobalAddress, now, out);
+}
+
+void J1939Profile::send(std::uint32_t pgn, std::uint8_t priority, std::uint8_t destination,
+                        std::span<const std::uint8_t> payload, ProfileOutput& out) const {
+  j::J1939Message m;
+  m.pgn = pgn;
+  m.priority = priority;
+  m.destination = destination;
+  m.source = claimer_.address().value_or(nm::kNullAddress);
+  m.assign(payload);
+  out.j1939_messages.push_back(m);
+}
+
+void J1939Profile::send_dm(bool previously_active, std::uint32_t pgn, std::uint8_t to,
+                           ProfileOutput& out) {
+  j::DiagnosticMessage dm;
+  bool any_active = false;
+  for (std::size_t i = 0; i < kFaultCount; ++i) {
+    const Fault f = static_cast<Fault>(i);
+    const bool listed = previously_active ? dtcs_.previously_active(f) : dtcs_.active(f);
+    if (!listed) continue;
+    any_active = true;
+    const FaultCode fc = fault_code(f);
+    dm.add(j::Dtc{fc.spn, fc.fmi, dtcs_.occurrences(f)});
+  }
+  // DM1: the amber warning lamp while anything is active; DM2 reports lamps as off.
+  dm.lamps.amber_warning = (!previously_active && any_active) ? j::Lamp::on : j::Lamp::off;
+  std::array<std::uint8_t, j::kMaxDmBytes> buf{};
+  const std::size_t n = j::encode_dm(dm, buf);
+  send(pgn, 6, to, std::span<const std::uint8_t>(buf.data(), n), out);
+}
+
+void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::uint8_t to,
+                            Clock::time_point now, ProfileOutput& out) {
+  if (!claimer_.may_send_data()) return;
+  const bool live = sensor_live(g.sensor_state);
+  const CarrierOutputs* o = (live && g.latest && *g.latest) ? &**g.latest : nullptr;
+  switch (pgn) {
+    case u(Pgn::vds): {
+      j::VehicleDirectionSpeed m;
+      if (o) {
+        m.compass_bearing_deg = o->heading_deg;
+        m.pitch_deg = o->pitch_deg;
+      }
+      send(pgn, 6, j::kGlobalAddress, j::encode(m), out);
+      return;
+    }
+    case u(Pgn::ssi): {
+      j::SlopeSensorInformation m;
+      if (o) {
+        m.pitch_deg = o->pitch_deg;
+        m.roll_deg = o->roll_deg;
+        m.pitch_rate_deg_s = pitch_rate_.rate_deg_s(now);
+        m.compensated = o->compensated;
+        const auto age = std::chrono::duration<double, std::milli>(now - o->sample_time).count();
+        m.latency_ms = age;
+      }
+      const auto merit = [&](bool has_value) {
+        if (!has_value) return j::FigureOfMerit::not_available;
+        if (g.sensor_state == can::SensorState::device_alarm) return j::FigureOfMerit::error;
+        return o && o->level_assumed ? j::FigureOfMerit::degraded
+                                     : j::FigureOfMerit::fully_functional;
+      };
+      m.pitch_fom = merit(m.pitch_deg.has_value());
+      m.roll_fom = merit(m.roll_deg.has_value());
+      m.pitch_rate_fom = merit(m.pitch_rate_deg_s.has_value());
+      send(pgn, 3, j::kGlobalAddress, j::encode(m), out);
+      return;
+    }
+    case u(Pgn::compass_heading):
+      send(pgn, 3, j::kGlobalAddress, j::native_payload(outputs_.heading(g.sensor_state)), out);
+      return;
+    case u(Pgn::compass_field):
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(outputs_.field()), out);
+      return;
+    case u(Pgn::compass_field_raw):
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(outputs_.field_raw()), out);
+      return;
+    case u(Pgn::gateway_health): {
+      can::GatewayHealthMsg m;
+      m.uptime_s = static_cast<std::uint32_t>(g.uptime.count());
+      m.sensor_state = g.sensor_state;
+      m.bus_state = g.bus_state;
+      m.serial_lines_accepted =
+          saturating_delta(g.serial_lines_accepted, health_base_.lines_accepted);
+      m.serial_lines_rejected =
+          saturating_delta(g.serial_lines_rejected, health_base_.lines_rejected);
+      m.can_frames_dropped = saturating_delta(g.can_frames_dropped, health_base_.frames_dropped);
+      m.commands_rejected = saturating_delta(g.commands_rejected, health_base_.commands_rejected);
+      m.calibration_file = g.calibration_file;
+      health_base_ = {g.serial_lines_accepted, g.serial_lines_rejected, g.can_frames_dropped,
+                      g.commands_rejected};
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(m), out);
+      return;
+    }
+    case u(Pgn::dm1):
+      if (to == j::kGlobalAddress) update_faults(g, out);  // the periodic one re-evaluates
+      send_dm(false, pgn, j::kGlobalAddress, out);
+      return;
+    case u(Pgn::dm2):
+      send_dm(true, pgn, to, out);
+      return;
+    case u(Pgn::calibration_status):
+      if (last_status_) on_status(*last_status_, out);
+      return;
+    case u(Pgn::calibration_result):
+      on_result(last_result_.value_or(PublishResult{}), out);
+      return;
+    default:
+      return;
+  }
+}
+
+Clock::time_point J1939Profile::next_wakeup() const noexcept {
+  const Clock::time_point t = tx_.next_deadline();
+  const auto c = claimer_.next_wakeup();
+  return c && *c < t ? *c : t;
+}
+
+void J1939Profile::on_ack(const SendAck& a, ProfileOutput& out) {
+  if (!claimer_.may_send_data()) return;
+  send(kPgnProprietaryA, 6, reply_to_, j::native_payload(ack_message(a)), out);
+}
+
+void J1939Profile::on_status(const PublishStatus& s, ProfileOutput& out) {
+  last_status_ = s;
+  if (!claimer_.may_send_data()) return;
+  send(u(Pgn::calibration_status), 6, j::kGlobalAddress, j::native_payload(status_message(s)), out);
+}
+
+void J1939Profile::on_result(const PublishResult& r, ProfileOutput& out) {
+  last_result_ = r;
+  if (!claimer_.may_send_data()) return;
+  send(u(Pgn::calibration_result), 6, j::kGlobalAddress, j::native_payload(result_message(r)), out);
+}
+
+std::string J1939Profile::describe() const {
+  char name[24];
+  std::snprintf(name, sizeof name, "%016llX", static_cast<unsigned long long>(name_));
+  return "J1939, NAME " + std::string(name) + ", claiming address " +
+         std::to_string(claimer_.settings().preferred_address.value_or(0));
+}
+
+}  // namespace cgw::gateway::profiles
