@@ -12,6 +12,7 @@
 #include "can/netmgmt/iso_name.hpp"
 #include "can/netmgmt/request_policy.hpp"
 #include "gateway/profiles/native_profile.hpp"
+#include "gateway/profiles/profile_support.hpp"
 
 namespace cgw::gateway::profiles {
 
@@ -30,11 +31,6 @@ constexpr std::uint32_t u(auto pgn) {
   return static_cast<std::uint32_t>(pgn);
 }
 
-Clock::duration period_of(double hz) {
-  if (!(hz > 0.0)) return Clock::duration::zero();
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
-
 std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
   const RateSettings& r = c.rates;
   return {
@@ -46,15 +42,6 @@ std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
       {0xFF47, period_of(r.gateway_health_hz), true},
       {65226, std::chrono::seconds(1), true},  // DM1: once a second, J1939-73
   };
-}
-
-std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {
-  const std::uint64_t d = now >= before ? now - before : 0;
-  return static_cast<std::uint32_t>(std::min<std::uint64_t>(d, 254));
-}
-
-bool sensor_live(can::SensorState s) {
-  return s == can::SensorState::ok || s == can::SensorState::device_alarm;
 }
 
 }  // namespace
@@ -308,23 +295,9 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
     case u(Pgn::compass_field_raw):
       send(pgn, 6, j::kGlobalAddress, j::native_payload(outputs_.field_raw()), out);
       return;
-    case u(Pgn::gateway_health): {
-      can::GatewayHealthMsg m;
-      m.uptime_s = static_cast<std::uint32_t>(g.uptime.count());
-      m.sensor_state = g.sensor_state;
-      m.bus_state = g.bus_state;
-      m.serial_lines_accepted =
-          saturating_delta(g.serial_lines_accepted, health_base_.lines_accepted);
-      m.serial_lines_rejected =
-          saturating_delta(g.serial_lines_rejected, health_base_.lines_rejected);
-      m.can_frames_dropped = saturating_delta(g.can_frames_dropped, health_base_.frames_dropped);
-      m.commands_rejected = saturating_delta(g.commands_rejected, health_base_.commands_rejected);
-      m.calibration_file = g.calibration_file;
-      health_base_ = {g.serial_lines_accepted, g.serial_lines_rejected, g.can_frames_dropped,
-                      g.commands_rejected};
-      send(pgn, 6, j::kGlobalAddress, j::native_payload(m), out);
+    case u(Pgn::gateway_health):
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(health_.next(g)), out);
       return;
-    }
     case u(Pgn::dm1):
       if (to == j::kGlobalAddress) update_faults(g, out);  // the periodic one re-evaluates
       send_dm(false, pgn, j::kGlobalAddress, out);

@@ -31,6 +31,7 @@
 #include "gateway/profiles/dtc_tracker.hpp"
 #include "gateway/profiles/make_profile.hpp"
 #include "gateway/profiles/network_profile.hpp"
+#include "gateway/profiles/profile_support.hpp"
 
 namespace cgw::gateway::profiles {
 
@@ -94,9 +95,7 @@ class J1939Profile final : public NetworkProfile {
   DtcTracker dtcs_;
   std::uint64_t frames_dropped_seen_ = 0;
   bool dropped_seen_valid_ = false;
-  struct HealthBase {
-    std::uint64_t lines_accepted = 0, lines_rejected = 0, frames_dropped = 0, commands_rejected = 0;
-  } health_base_;
+  HealthCounts health_;
   std::uint8_t reply_to_ = 0xFF;
   std::optional<PublishStatus> last_status_;
   std::optional<PublishResult> last_result_;

@@ -4,15 +4,11 @@
 #include <string>
 
 #include "can/messages.hpp"
+#include "gateway/profiles/profile_support.hpp"
 
 namespace cgw::gateway::profiles {
 
 namespace {
-
-Clock::duration period_of(double hz) {
-  if (!(hz > 0.0)) return Clock::duration::zero();
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
 
 std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
   const RateSettings& r = c.rates;
@@ -22,13 +18,6 @@ std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
       {can::MessageKind::compass_field_raw, period_of(r.compass_field_raw_hz), c.output.raw_field},
       {can::MessageKind::gateway_health, period_of(r.gateway_health_hz), true},
   };
-}
-
-// GatewayHealth's per-period counts saturate at 254 (the codec saturates at each signal's own
-// maximum too).
-std::uint32_t saturating_delta(std::uint64_t now, std::uint64_t before) {
-  const std::uint64_t d = now >= before ? now - before : 0;
-  return static_cast<std::uint32_t>(std::min<std::uint64_t>(d, 254));
 }
 
 }  // namespace
@@ -120,18 +109,7 @@ Clock::time_point NativeProfile::next_wakeup() const noexcept {
 }
 
 void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {
-  can::GatewayHealthMsg m;
-  m.uptime_s = static_cast<std::uint32_t>(g.uptime.count());
-  m.sensor_state = g.sensor_state;
-  m.bus_state = g.bus_state;
-  m.serial_lines_accepted = saturating_delta(g.serial_lines_accepted, health_base_.lines_accepted);
-  m.serial_lines_rejected = saturating_delta(g.serial_lines_rejected, health_base_.lines_rejected);
-  m.can_frames_dropped = saturating_delta(g.can_frames_dropped, health_base_.frames_dropped);
-  m.commands_rejected = saturating_delta(g.commands_rejected, health_base_.commands_rejected);
-  m.calibration_file = g.calibration_file;
-  health_base_ = {g.serial_lines_accepted, g.serial_lines_rejected, g.can_frames_dropped,
-                  g.commands_rejected};
-  out.send(can::encode(m, ids_), can::TxClass::periodic);
+  out.send(can::encode(health_.next(g), ids_), can::TxClass::periodic);
 }
 
 void NativeProfile::on_ack(const SendAck& a, ProfileOutput& out) {

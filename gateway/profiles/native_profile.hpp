@@ -11,6 +11,7 @@
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
 #include "gateway/profiles/network_profile.hpp"
+#include "gateway/profiles/profile_support.hpp"
 
 namespace cgw::gateway::profiles {
 
@@ -38,10 +39,7 @@ class NativeProfile final : public NetworkProfile {
   can::IdScheme ids_;
   TxSchedule tx_;
   OutputMessages outputs_;
-  // GatewayHealth carries counts per period: the cumulative values at the previous one.
-  struct HealthBase {
-    std::uint64_t lines_accepted = 0, lines_rejected = 0, frames_dropped = 0, commands_rejected = 0;
-  } health_base_;
+  HealthCounts health_;
 };
 
 // The native CalibrationResult of a session report (all not-available without one); shared with

@@ -15,6 +15,7 @@
 #include "can/nmea2000/proprietary.hpp"
 #include "can/nmea2000/standard_pgns.hpp"
 #include "gateway/profiles/native_profile.hpp"
+#include "gateway/profiles/profile_support.hpp"
 
 #ifndef CGW_VERSION
 #define CGW_VERSION "unknown"
@@ -76,11 +77,6 @@ constexpr std::array<std::uint32_t, 14> kRequestable{
     n2k::kPgnIsoAcknowledgement,
 };
 
-Clock::duration period_of(double hz) {
-  if (!(hz > 0.0)) return Clock::duration::zero();
-  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
-}
-
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 std::optional<double> rad(std::optional<double> deg) {
@@ -92,10 +88,6 @@ std::optional<double> rad(std::optional<double> deg) {
 std::optional<double> yaw_rad(std::optional<double> heading_deg) {
   if (!heading_deg) return std::nullopt;
   return std::remainder(*heading_deg, 360.0) * kRadPerDeg;
-}
-
-bool sensor_live(can::SensorState s) {
-  return s == can::SensorState::ok || s == can::SensorState::device_alarm;
 }
 
 std::string text_of(std::uint64_t v) {
