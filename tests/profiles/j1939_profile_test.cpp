@@ -223,4 +223,30 @@ TEST_F(J1939ProfileTest, Dm1CarriesTheActiveDtcsAndDm2TheClearedOnes) {
   EXPECT_EQ(prev->dtcs[0].occurrence_count, 1);
 }
 
+TEST_F(J1939ProfileTest, CommandedAddressIsObeyedOnlyWhenAllowed) {
+  const auto commanded = [](std::uint64_t name, std::uint8_t address) {
+    std::vector<std::uint8_t> d(9);
+    for (std::size_t i = 0; i < 8; ++i)
+      d[i] = static_cast<std::uint8_t>(name >> (8 * i));
+    d[8] = address;
+    return message(65240, 0x33, 255, d);
+  };
+  {
+    J1939Profile p = claimed();  // accept_commanded_address = false (default)
+    ProfileOutput out;
+    p.on_j1939(commanded(p.j1939_name(), 200), t0 + 1s, out);
+    EXPECT_TRUE(out.j1939_claims.empty());
+    EXPECT_EQ(p.claimer().address(), 128);
+  }
+  config_.j1939.accept_commanded_address = true;
+  J1939Profile p = claimed();
+  ProfileOutput other;
+  p.on_j1939(commanded(p.j1939_name() + 1, 200), t0 + 1s, other);  // not our NAME
+  EXPECT_TRUE(other.j1939_claims.empty());
+  ProfileOutput out;
+  p.on_j1939(commanded(p.j1939_name(), 200), t0 + 1s, out);
+  ASSERT_EQ(out.j1939_claims.size(), 1u);
+  EXPECT_EQ(out.j1939_claims[0], 200);
+}
+
 }  // namespace
