@@ -1,11 +1,26 @@
 # Compile options for the project's own targets. Third-party headers come in through imported
 # targets, whose include directories CMake marks SYSTEM, so -Werror never fires on them.
 
+# Warnings are errors in development and CI (tools/test-all and .ci/run turn CGW_WERROR on); off by
+# default so that someone who just builds a release with another compiler version is not stopped
+# by a new warning of that compiler.
+option(CGW_WERROR "Treat warnings in the project's own code as errors (development, CI)" OFF)
 add_library(cgw_warnings INTERFACE)
 add_library(cgw::warnings ALIAS cgw_warnings)
 target_compile_options(cgw_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wnon-virtual-dtor
-  -Wold-style-cast -Wcast-align -Wdouble-promotion -Wformat=2 -Werror)
+  -Wold-style-cast -Wcast-align -Wdouble-promotion -Wformat=2 $<$<BOOL:${CGW_WERROR}>:-Werror>)
+
+# g++ 12 at -O2/-O3 reports -Wrestrict inside libstdc++'s char_traits.h (a memcpy "accessing
+# 9223372036854775810 or more bytes") for ordinary std::string concatenation: GCC bug 105329
+# (also filed as 105651), fixed in GCC 13. Switched off only for the sources where it fires, only
+# on g++ 12; every other warning stays an error there.
+function(cgw_gcc12_restrict_false_positive)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+  endif()
+endfunction()
 
 # Sanitizers apply to everything built in the tree (libraries, tools and tests alike), since a
 # sanitized test linking an unsanitized library would miss the library's bugs.

@@ -3,6 +3,7 @@
 # Independent of calib/: it speaks CompassSample (sensor frame; degrees, microtesla, g).
 add_library(cgw_serial STATIC
   device_path_watch.cpp
+  heading_source.cpp
   hmr3300_parser.cpp
   line_framer.cpp
   link_machine.cpp
@@ -18,3 +19,4 @@ add_library(cgw::serial ALIAS cgw_serial)
 target_include_directories(cgw_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_serial PUBLIC Boost::headers Eigen3::Eigen Threads::Threads
                                  PRIVATE cgw::warnings)
+cgw_gcc12_restrict_false_positive(device_path_watch.cpp)  # GCC bug 105329, cmake/CgwCompileOptions.cmake
