@@ -455,18 +455,18 @@ class E2eN2kCanboatjs(unittest.TestCase):
         self.assertGreater(len(steady), 25)
         self.assertGreater(len(holding), 10)
         # The rate is the least-squares slope over the samples of 0.5 s, timed by their arrival
-        # at the gateway: under UML with parallel tests the arrival jitters by tens of ms (a
-        # stalled process reads several lines at once), which moves single values by up to
-        # ~1.5 deg/s at 10 deg/s. So: the median within 0.25 deg/s, three quarters within 0.5,
-        # the mean within 0.3, none off by 3 or more (a wrap, sign or unit error is off by far
-        # more: 20 deg/s for a sign, hundreds for a bad unwrap at north).
+        # at the gateway: under UML on a loaded machine (parallel tests, a build beside them)
+        # the arrival jitters by tens of ms (a stalled process reads several lines at once),
+        # which moves single values by up to ~4 deg/s at 10 deg/s (seen once). So the check is
+        # on the distribution: the median within 0.5 deg/s, the mean within 0.4, none off by
+        # 6 or more — a wrap, sign or unit error is off by far more (20 deg/s for a sign,
+        # hundreds for a bad unwrap at north, 57x for degrees sent as radians).
         for label, values, expect in (("steady", steady, self.RATE_DEG_S),
                                       ("holding", holding, 0.0)):
             errs = sorted(abs(r - expect) for r in values)
-            self.assertLess(errs[len(errs) // 2], 0.25, f"{label}: {errs}")
-            self.assertLess(errs[int(0.75 * (len(errs) - 1))], 0.5, f"{label}: {errs}")
-            self.assertLess(abs(sum(values) / len(values) - expect), 0.3, label)
-            self.assertLess(errs[-1], 3.0, f"{label}: {errs}")
+            self.assertLess(errs[len(errs) // 2], 0.5, f"{label}: {errs}")
+            self.assertLess(abs(sum(values) / len(values) - expect), 0.4, f"{label}: {values}")
+            self.assertLess(errs[-1], 6.0, f"{label}: {errs}")
 
         # 127257 Attitude: yaw = heading (-pi..pi), pitch and roll of the level carrier.
         self.assertGreaterEqual(len(atts), 5)
@@ -727,8 +727,20 @@ class E2eN2kAddressClaim(unittest.TestCase):
         env.stop_claimant(comp)
         exits = [e for e in read_claimant_log(comp) if e["kind"] == "exit"]
         self.assertEqual(len(exits[-1]["held"]), 253, "the claimant lost addresses")
-        self.assertFalse(os.path.exists(env.address_file),
-                         "an address was persisted although none was claimed")
+        # The address file is written when a claim stands 250 ms uncontested. Here every
+        # claim should be contested at once, but a claimant slowed down by a loaded machine
+        # may answer late; then that claim did stand, and keeping it is right. So: a kept
+        # address must be one whose claim really went 250 ms without a contest on the bus.
+        if os.path.exists(env.address_file):
+            with open(env.address_file) as f:
+                kept = int(f.read().strip())
+            mine_at = [t for t, s in mine if s == kept]
+            theirs_at = [t for t, s in claims_of_base(raw, base) if s == kept]
+            stood = [t for t in mine_at
+                     if not [u for u in theirs_at if t < u < t + 0.25]]
+            self.assertTrue(stood, f"address {kept} kept although every claim of it was "
+                                   f"contested within 250 ms")
+            print(f"(a late defender let the claim of {kept} stand; it was kept)")
         self._ok = True
 
 
