@@ -400,8 +400,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     g.uptime = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_);
     g.serial_lines_accepted = rc.lines_accepted;
     g.serial_lines_rejected = rc.rejected_total();
-    g.can_frames_dropped = can_ ? can_->counters().frames_not_sent()
-                                : j1939_->counters().dropped + j1939_->counters().not_claimed;
+    // J1939: messages refused because our address was just lost are not transmission faults
+    // (they are the address move), so only real drops count.
+    g.can_frames_dropped = can_ ? can_->counters().frames_not_sent() : j1939_->counters().dropped;
     if (session_ && session_->state().active) {
       const CalibrationRecord& a = *session_->state().active;
       g.calibration_active = true;

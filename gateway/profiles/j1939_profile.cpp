@@ -252,12 +252,20 @@ void J1939Profile::send_dm(bool previously_active, std::uint32_t pgn, std::uint8
 void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::uint8_t to,
                             Clock::time_point now, ProfileOutput& out) {
   if (!claimer_.may_send_data()) return;
-  const bool live = sensor_live(g.sensor_state);
-  const CarrierOutputs* o = (live && g.latest && *g.latest) ? &**g.latest : nullptr;
+  // Values only from a sample this PGN has not carried yet: a tick without a fresh sample sends
+  // not-available, never a repeat (faster input is decimated, slower input not padded).
+  const auto fresh = [&](std::size_t slot) -> const CarrierOutputs* {
+    if (!sensor_live(g.sensor_state) || !g.latest || !*g.latest) return nullptr;
+    const CarrierOutputs& o = **g.latest;
+    auto& used = last_used_[slot];
+    if (used && *used >= o.sample_time) return nullptr;
+    used = o.sample_time;
+    return &o;
+  };
   switch (pgn) {
     case u(Pgn::vds): {
       j::VehicleDirectionSpeed m;
-      if (o) {
+      if (const CarrierOutputs* o = fresh(0)) {
         m.compass_bearing_deg = o->heading_deg;
         m.pitch_deg = o->pitch_deg;
       }
@@ -266,6 +274,7 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
     }
     case u(Pgn::ssi): {
       j::SlopeSensorInformation m;
+      const CarrierOutputs* o = fresh(1);
       if (o) {
         m.pitch_deg = o->pitch_deg;
         m.roll_deg = o->roll_deg;

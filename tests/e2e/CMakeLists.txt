@@ -15,3 +15,12 @@ foreach(scenario E2eN2kCanboatjs E2eN2kAddressClaim E2eN2kCalibration)
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e_n2k} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()
+
+# The J1939 profile end to end on the kernel's J1939 stack: address claims against j1939acd, 65256
+# and 61459 decoded with the shipped J1939 DBC against the simulator's truth, DM1 through BAM to a
+# J1939 socket.
+set(_e2e_j1939 ${CMAKE_CURRENT_SOURCE_DIR}/test_j1939_e2e.py)
+foreach(scenario E2eJ1939AddressClaim E2eJ1939DataAndDbc E2eJ1939Dm1Bam)
+  cgw_add_vcan_script_test(e2e_${scenario}
+    COMMAND /usr/bin/python3 -u ${_e2e_j1939} -v ${scenario} TIMEOUT 400 LABELS e2e)
+endforeach()

@@ -249,4 +249,21 @@ TEST_F(J1939ProfileTest, CommandedAddressIsObeyedOnlyWhenAllowed) {
   EXPECT_EQ(out.j1939_claims[0], 200);
 }
 
+TEST_F(J1939ProfileTest, ATickWithoutAFreshSampleSendsNotAvailableNotARepeat) {
+  J1939Profile p = claimed();
+  sample(90.0, t0 + 280ms);
+  ProfileOutput first;
+  p.on_tick(snapshot(), t0 + 300ms, first);
+  ASSERT_TRUE(find(first, 65256));
+  EXPECT_TRUE(
+      j::decode_vehicle_direction_speed(find(first, 65256)->payload())->compass_bearing_deg);
+  ProfileOutput second;  // no new sample since
+  p.on_tick(snapshot(), t0 + 400ms, second);
+  ASSERT_TRUE(find(second, 65256));
+  ASSERT_TRUE(find(second, 61459));
+  EXPECT_FALSE(
+      j::decode_vehicle_direction_speed(find(second, 65256)->payload())->compass_bearing_deg);
+  EXPECT_FALSE(j::decode_slope_sensor_information(find(second, 61459)->payload())->pitch_deg);
+}
+
 }  // namespace
