@@ -319,6 +319,7 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
         self.assertGreater(len(ticks), 70, "too few periodic 65256/61459")
         checked, lat, err_line, err_truth = 0, [], [], []
         rates_hold, rates_turn = [], []
+        without_bearing = []
         for vds, ssi in ticks:
             name, v, _ = self.dbc.decode(vds.can_id, vds.data)
             self.assertEqual(name, "VehicleDirectionSpeed")
@@ -327,8 +328,10 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
             self.assertIsNone(v["NavigationBasedVehicleSpeed"])  # a compass has no speed
             self.assertIsNone(v["Altitude"])
             if v["CompassBearing"] is None:
-                # Before the first sample only.
-                self.assertLess(vds.t, truth[0][0] + 0.3, f"65256 without a bearing: {vds}")
+                # Before the first sample, or a tick with no new sample since the previous one
+                # (the simulator's 10 Hz and the 10 Hz schedule drift against each other, more so
+                # on a loaded machine): not available, never a repeat. Counted below.
+                without_bearing.append(vds)
                 continue
             # The sample: the truth row written at most 0.5 s before (sample-to-send delay) whose
             # line gives this bearing.
@@ -379,6 +382,10 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
               f" vs truth max {max(err_truth):.3f} deg; sample-to-send "
               f"{min(lat) * 1e3:.0f}..{max(lat) * 1e3:.0f} ms")
         self.assertGreater(checked, 70)
+        # Ticks without a value are the exception (about one in ten when the two 10 Hz clocks
+        # drift), and no bearing may go missing while samples flow at twice the tick rate's half.
+        print(f"65256: {len(without_bearing)} of {len(ticks)} ticks without a fresh sample")
+        self.assertLess(len(without_bearing), 0.3 * len(ticks))
         # The turn went through north (350 -> 0 -> 60): values on both sides of the wrap.
         bearings = [self.dbc.decode(v.can_id, v.data)[1]["CompassBearing"] for v, _ in ticks]
         bearings = [b for b in bearings if b is not None]

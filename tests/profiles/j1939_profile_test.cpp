@@ -250,15 +250,15 @@ TEST_F(J1939ProfileTest, CommandedAddressIsObeyedOnlyWhenAllowed) {
 }
 
 TEST_F(J1939ProfileTest, ATickWithoutAFreshSampleSendsNotAvailableNotARepeat) {
-  J1939Profile p = claimed();
-  sample(90.0, t0 + 280ms);
+  J1939Profile p = claimed();  // its tick at t0 + 251 ms sent 65256; the next is due at 351 ms
+  sample(90.0, t0 + 340ms);
   ProfileOutput first;
-  p.on_tick(snapshot(), t0 + 300ms, first);
+  p.on_tick(snapshot(), t0 + 360ms, first);
   ASSERT_TRUE(find(first, 65256));
   EXPECT_TRUE(
       j::decode_vehicle_direction_speed(find(first, 65256)->payload())->compass_bearing_deg);
   ProfileOutput second;  // no new sample since
-  p.on_tick(snapshot(), t0 + 400ms, second);
+  p.on_tick(snapshot(), t0 + 460ms, second);
   ASSERT_TRUE(find(second, 65256));
   ASSERT_TRUE(find(second, 61459));
   EXPECT_FALSE(

@@ -89,7 +89,7 @@ TEST(J1939Codec, EncodePhysicalUsesTheSignalRules) {
 
 TEST(J1939Codec, IdentifiesMessagesByPgnAndAddresses) {
   const std::uint8_t gw = 0x80;
-  const auto kind_of = [gw](const J1939Id& id) {
+  const auto kind_of = [](const J1939Id& id) {
     const J1939MessageSpec* m = identify(id, gw);
     return m ? std::string(m->name) : std::string("none");
   };
