@@ -1,6 +1,7 @@
 // The compass-gateway daemon on one Boost.Asio io_context: it wires the serial reader
 // (gateway/serial), the compensation (gateway/pipeline/sample_processor.hpp), the calibration
-// session and store (gateway/core) and the CAN transport (can/) together. Handlers stay thin: they
+// session (gateway/calibration) and store (gateway/persistence), the network profile
+// (gateway/profiles) and the CAN transport (can/) together. Handlers stay thin: they
 // turn I/O and timers into events for the pure parts and perform the actions those return. The only
 // work off the I/O thread is the estimator and the durable write, on a one-thread worker pool;
 // their completions come back to the I/O thread as events.

@@ -1,6 +1,6 @@
 // A committed calibration as the gateway keeps it: the misalignment (alpha, beta) with its
 // 1-sigma uncertainty, the verdict, the optional in-plane iron terms, and the identity of the
-// compass it was measured on. It is what the durable store writes (gateway/core/
+// compass it was measured on. It is what the durable store writes (gateway/persistence/
 // calibration_store.hpp), what the calibration session commits, and what the pipeline applies.
 //
 // Angles in radians (the file stores degrees); iron terms in microtesla, body x/y (the swing
