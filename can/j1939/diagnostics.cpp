@@ -17,7 +17,8 @@ std::uint8_t lamp_byte(const LampStatus& s) noexcept {
 }
 
 Lamp lamp_at(std::uint8_t byte, unsigned shift) noexcept {
-  return static_cast<Lamp>(static_cast<std::uint8_t>((byte >> shift) & 0x3u));
+  return static_cast<Lamp>(
+      static_cast<std::uint8_t>((static_cast<unsigned>(byte) >> shift) & 0x3u));
 }
 
 void put_dtc(const Dtc& d, std::span<std::uint8_t> out) noexcept {
