@@ -428,7 +428,10 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
                          f"no extra 65256 after {r_vds}: {between}")
         answer = [f for f in between if f.pgn == PGN_VDS and r_vds.t < f.t < r_vds.t + 0.2]
         self.assertTrue(answer, f"no 65256 within 200 ms of {r_vds}")
-        self.assertIsNotNone(self.dbc.decode(answer[0].can_id, answer[0].data)[1]["CompassBearing"])
+        # The answer is the PGN as it is now: a value only if no tick has carried that sample yet
+        # (values are never repeated), so it decodes as VDS with a bearing or not available.
+        self.assertEqual(self.dbc.decode(answer[0].can_id, answer[0].data)[0],
+                         "VehicleDirectionSpeed")
         # DM2 (nothing previously active yet): the no-fault form, lamps off.
         dm2 = [f for f in gw_frames if f.pgn == PGN_DM2]
         self.assertEqual(len(dm2), 1, dm2)
