@@ -109,7 +109,7 @@ CalibrationSession::CalibrationSession(SessionSettings settings, SessionStart st
     : settings_(std::move(settings)) {
   s_.active = std::move(start.active);
   s_.previous_available = start.previous_available;
-  s_.state = s_.active ? CalibrationState::committed : CalibrationState::idle;
+  s_.state = resting_state();
   s_.declination_deg = settings_.declination_deg;
   s_.next_status_due = now;  // announce the state at the first Tick
   tracker_.reset();
@@ -201,11 +201,17 @@ CommandResult CalibrationSession::decide(const Command& c, SessionClock::time_po
       finish_collecting(now, out);
       return CommandResult::ok;
     case Opcode::abort_calibration:
-      if (busy) return CommandResult::rejected_in_state;
+      // Abort ends a session (collecting, computing, a result waiting for Commit, or a failure
+      // still on display); it never touches what is applied. Idle and Committed have nothing to
+      // abort: answering Ok there and reporting Idle while a calibration stays active was the
+      // bug (issue 11, item 5). No key: any tool must be able to stop a swing it did not start.
+      if (busy || s_.state == CalibrationState::idle || s_.state == CalibrationState::committed) {
+        return CommandResult::rejected_in_state;
+      }
       if (s_.state == CalibrationState::collecting) end_collection(out);
       s_.samples.clear();
       s_.result.reset();
-      enter(CalibrationState::idle, can::Reason::none, now, out);
+      enter(resting_state(), can::Reason::none, now, out);
       return CommandResult::ok;
     case Opcode::commit_calibration: {
       if (!authorized) return CommandResult::not_authorized;

@@ -132,6 +132,10 @@ class CalibrationSession {
              SessionActions& out);
   void publish_status(SessionClock::time_point now, SessionActions& out);
   SessionClock::duration status_period() const noexcept;
+  // The state with no session running: Committed while a calibration is applied, else Idle.
+  can::CalibrationState resting_state() const noexcept {
+    return s_.active ? can::CalibrationState::committed : can::CalibrationState::idle;
+  }
 
   SessionSettings settings_;
   SessionState s_;

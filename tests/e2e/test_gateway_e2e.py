@@ -325,7 +325,7 @@ class E2eCommandsAndPersistence(unittest.TestCase):
         self.assertEqual(r.named["Active"], "Yes")
         self.assertAlmostEqual(r["Alpha"], alpha_a, delta=0.002)
 
-        # Abort midway: back to Idle, the active calibration unchanged.
+        # Abort midway: back to Committed (what is active), the active calibration unchanged.
         self.assertEqual(c.command("StartCalibration", 60), "Ok")
         self.assertIsNotNone(c.wait_for(lambda d: d.name == "CalibrationStatus"
                                         and d.named["State"] == "Collecting", 3))
@@ -333,9 +333,13 @@ class E2eCommandsAndPersistence(unittest.TestCase):
         self.assertEqual(c.command("CommitCalibration", key), "RejectedInState")
         self.assertEqual(c.command("AbortCalibration"), "Ok")
         s, r = self.status(c)
-        self.assertEqual(s.named["State"], "Idle")
+        self.assertEqual(s.named["State"], "Committed")
         self.assertAlmostEqual(r["Alpha"], alpha_a, delta=0.002)
         self.assertEqual(r.named["Active"], "Yes")
+        # Nothing left to abort: refused, and the state still says what is active.
+        self.assertEqual(c.command("AbortCalibration"), "RejectedInState")
+        s, _ = self.status(c)
+        self.assertEqual(s.named["State"], "Committed")
 
         # Malformed and unknown commands: the right Result and no change.
         s0, r0 = self.status(c)

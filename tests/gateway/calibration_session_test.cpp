@@ -307,12 +307,12 @@ TEST_P(EveryOpcodeInEveryState, GivesTheRightResultAndRefusalsChangeNothing) {
 INSTANTIATE_TEST_SUITE_P(States, EveryOpcodeInEveryState,
                          ::testing::Values(
                              //                         Start Finish Abort Commit Revert Status Decl
-                             Row{Where::idle, {OK, RIS, OK, RIS, OK, OK, OK}},
+                             Row{Where::idle, {OK, RIS, RIS, RIS, OK, OK, OK}},
                              Row{Where::collecting, {RIS, OK, OK, RIS, RIS, OK, OK}},
                              Row{Where::computing, {RIS, RIS, OK, RIS, RIS, OK, OK}},
                              Row{Where::ready, {RIS, RIS, OK, OK, RIS, OK, OK}},
                              Row{Where::failed, {OK, RIS, OK, RIS, OK, OK, OK}},
-                             Row{Where::committed, {OK, RIS, OK, RIS, OK, OK, OK}},
+                             Row{Where::committed, {OK, RIS, RIS, RIS, OK, OK, OK}},
                              Row{Where::committing, {RIS, RIS, RIS, RIS, RIS, OK, OK}},
                              Row{Where::reverting, {RIS, RIS, RIS, RIS, RIS, OK, OK}}),
                          [](const ::testing::TestParamInfo<Row>& p) {
@@ -499,7 +499,31 @@ TEST(CalibrationSession, APoorResultIsReadyWithItsReason) {
 
 // ---- abort, timeout, stale results ---------------------------------------------------------
 
-TEST(CalibrationSession, AbortMidwayReturnsToIdleAndChangesNothingElse) {
+// Issue 11, item 5: a random AbortCalibration (no key needed) turned CalibrationStatus from
+// Committed to Idle while the committed calibration stayed active.
+TEST(CalibrationSession, AbortChangesTheReportedStateWithoutUndoingAnything) {
+  SessionStart start;
+  start.active = record(0.5, 0.25);
+  Harness h(test_settings(), start);
+  ASSERT_EQ(h.state(), CalibrationState::committed);
+  const SessionActions out = h.command(Opcode::abort_calibration);
+  EXPECT_EQ(ack(out), RIS) << "nothing to abort";
+  EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(h.state(), CalibrationState::committed);
+  // A session aborted while a calibration is active ends where it began: Committed.
+  ASSERT_EQ(ack(h.command(Opcode::start_calibration)), OK);
+  ASSERT_EQ(ack(h.command(Opcode::abort_calibration)), OK);
+  EXPECT_EQ(h.state(), CalibrationState::committed);
+  EXPECT_EQ(h.session.status().samples, record(0.5, 0.25).samples);
+  // Without any calibration, Idle; and Idle has nothing to abort either.
+  Harness bare;
+  ASSERT_EQ(ack(bare.command(Opcode::start_calibration)), OK);
+  ASSERT_EQ(ack(bare.command(Opcode::abort_calibration)), OK);
+  EXPECT_EQ(bare.state(), CalibrationState::idle);
+  EXPECT_EQ(ack(bare.command(Opcode::abort_calibration)), RIS);
+}
+
+TEST(CalibrationSession, AbortMidwayReturnsToWhatIsActiveAndChangesNothingElse) {
   SessionStart start;
   start.active = record(0.5, 0.25);
   start.previous_available = true;
@@ -508,7 +532,7 @@ TEST(CalibrationSession, AbortMidwayReturnsToIdleAndChangesNothingElse) {
   h.feed(swing({}, 100, 150.0, 0.0));
   const SessionActions out = h.command(Opcode::abort_calibration);
   EXPECT_EQ(ack(out), OK);
-  EXPECT_EQ(h.state(), CalibrationState::idle);
+  EXPECT_EQ(h.state(), CalibrationState::committed) << "the active calibration is committed";
   EXPECT_TRUE(all<ApplyCalibration>(out).empty());
   EXPECT_TRUE(all<WriteCalibration>(out).empty());
   EXPECT_TRUE(all<StartCompute>(out).empty());
@@ -516,7 +540,7 @@ TEST(CalibrationSession, AbortMidwayReturnsToIdleAndChangesNothingElse) {
   EXPECT_EQ(*h.session.state().active, record(0.5, 0.25));
   EXPECT_TRUE(h.session.state().previous_available);
   EXPECT_TRUE(h.session.state().samples.empty());
-  EXPECT_EQ(h.session.status().samples, 0u);
+  EXPECT_EQ(h.session.status().samples, 500u) << "the committed calibration's own figures";
   // The active calibration is still what is reported.
   const auto rep = h.session.result_report();
   ASSERT_TRUE(rep.report);
@@ -853,6 +877,26 @@ TEST(CalibrationSession, RequestStatusAnswersStatusAndResultWithoutChangingAnyth
   Harness empty;
   EXPECT_FALSE(only<PublishResult>(empty.command(Opcode::request_status))->report)
       << "no calibration at all: the result is sent not-available";
+}
+
+// Issue 11, item 10: RequestStatus with no calibration answered Quality = Rejected. The session
+// sends no result at all (PublishResult without a report), so every CalibrationResult signal,
+// Quality included, is to go out not-available; the status says Idle with nothing collected.
+TEST(CalibrationSession, NotAvailableIsNotOk) {
+  Harness h;
+  h.handle(Tick{});
+  const SessionActions out = h.command(Opcode::request_status);
+  EXPECT_EQ(ack(out), CommandResult::ok);
+  const auto rep = only<PublishResult>(out);
+  ASSERT_TRUE(rep);
+  EXPECT_FALSE(rep->report) << "no calibration: no quality to report, not Rejected";
+  const auto st = only<PublishStatus>(out);
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->state, CalibrationState::idle);
+  EXPECT_EQ(st->reason, can::Reason::none);
+  EXPECT_EQ(st->samples, 0u);
+  EXPECT_DOUBLE_EQ(st->progress_pct, 0.0);
+  EXPECT_DOUBLE_EQ(st->coverage_deg, 0.0);
 }
 
 TEST(CalibrationSession, ProgressCombinesCoverageAndSampleCount) {
