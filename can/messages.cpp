@@ -293,7 +293,7 @@ std::optional<CalibrationResultMsg> decode(const can_frame& f, const IdScheme& i
                               .beta_deg = r.value(kResBeta),
                               .sigma_alpha_deg = r.value(kResSigmaAlpha),
                               .sigma_beta_deg = r.value(kResSigmaBeta),
-                              .quality = r.enumeration<Quality>(kResQuality),
+                              .quality = r.optional_enumeration<Quality>(kResQuality),
                               .active = r.flag(kResActive)};
 }
 

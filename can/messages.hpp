@@ -89,7 +89,7 @@ struct CalibrationResultMsg {
   std::optional<double> beta_deg;
   std::optional<double> sigma_alpha_deg;  // 1-sigma
   std::optional<double> sigma_beta_deg;
-  Quality quality = Quality::rejected;
+  std::optional<Quality> quality;  // nullopt: no calibration to judge (raw 15, not available)
   bool active = false;  // this calibration is the one applied
 
   friend bool operator==(const CalibrationResultMsg&, const CalibrationResultMsg&) = default;

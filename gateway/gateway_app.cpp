@@ -102,6 +102,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     cb.on_rejected = [self](serial::RejectReason r, std::string_view line) {
       self->log_->debug("serial: rejected ({}): {:.80}", serial::to_string(r), line);
     };
+    cb.on_heading_source = [self](const serial::HeadingSourceEvent& e) {
+      self->log_->info("serial: {}", serial::describe(e));
+    };
     reader_.emplace(io_, reader_config(config_), std::move(cb));
     reader_->start();
 
@@ -160,7 +163,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     // Attitude and field sentences from one device (HMR3000 HPR + XDR): field wins.
     if (!field_preference_.accept(kind, s.arrival)) return;
     const CarrierOutputs out = processor_.process(s);
-    device_alarm_ = out.device_alarm;
+    sensor_state_.on_sample(out.device_alarm);
     latest_ = out;
     {
       profiles::ProfileOutput po;
@@ -177,7 +180,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   }
 
   void on_link(const serial::LinkStateChange& c) {
-    link_ = c.state;
+    sensor_state_.on_link(c.state);
     if (c.state == serial::LinkState::disconnected) {
       log_->warn("serial: {} disconnected{}{}", config_.serial.device, c.cause ? ": " : "",
                  c.cause ? c.cause.message() : "");
@@ -189,7 +192,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
       sensor_output_ = SensorOutput::unknown;
       field_preference_.reset();
     }
-    run_session(SensorStateChanged{sensor_state(link_, false)});
+    run_session(SensorStateChanged{sensor_state(c.state, false)});
   }
 
   void on_frame(const can::ReceivedFrame& rf) {
@@ -393,7 +396,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     const serial::ReaderCounters rc = reader_->counters();
     profiles::GatewaySnapshot g;
     g.latest = &latest_;
-    g.sensor_state = sensor_state(link_, device_alarm_);
+    g.sensor_state = sensor_state_.state();
     g.bus_state = bus_state_;
     g.calibration_file = calibration_file_state();
     g.declination_east_deg = processor_.settings().declination_east_deg;
@@ -483,8 +486,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   std::optional<can::j1939::J1939Transport> j1939_;  // the J1939 profile
   std::optional<serial::SerialReader> reader_;
 
-  serial::LinkState link_ = serial::LinkState::disconnected;
-  bool device_alarm_ = false;
+  SensorStateTracker sensor_state_;
   SensorOutput sensor_output_ = SensorOutput::unknown;
   SensorModeKeeper mode_keeper_;
   FieldPreference field_preference_;

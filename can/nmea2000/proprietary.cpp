@@ -191,7 +191,7 @@ std::optional<Received<CalibrationResultMsg>> decode_calibration_result(
                                 .beta_deg = r.value(kResBeta),
                                 .sigma_alpha_deg = std::nullopt,
                                 .sigma_beta_deg = std::nullopt,
-                                .quality = r.enumeration<Quality>(kResQuality),
+                                .quality = r.optional_enumeration<Quality>(kResQuality),
                                 .active = r.flag(kResActive)}};
 }
 
@@ -205,7 +205,7 @@ std::optional<Received<CalibrationResultMsg>> decode_calibration_result_sigma(
                                 .beta_deg = std::nullopt,
                                 .sigma_alpha_deg = r.value(kSigSigmaAlpha),
                                 .sigma_beta_deg = r.value(kSigSigmaBeta),
-                                .quality = r.enumeration<Quality>(kSigQuality),
+                                .quality = r.optional_enumeration<Quality>(kSigQuality),
                                 .active = r.flag(kSigActive)}};
 }
 

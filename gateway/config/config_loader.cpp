@@ -322,6 +322,30 @@ std::vector<KeySpec> make_specs() {
       "serial.accept_missing_checksum", "--accept-missing-checksum",
       "Accept NMEA sentences that carry no *hh checksum",
       [](auto& c) -> auto& { return c.serial.accept_missing_checksum; }));
+  {
+    KeySpec s{"serial.heading_source",
+              "--heading-source",
+              Kind::text,
+              "auto|any|ADDRESS",
+              "Heading sentences used on a line with several: auto (the first source seen), "
+              "any (all), or one sentence address such as HCHDG",
+              {},
+              {}};
+    s.set = [](C& c, const Value& v) -> std::optional<std::string> {
+      const auto h = serial::heading_source_from_name(std::get<std::string>(v));
+      if (!h) {
+        return "not auto, any or a sentence address (talker and sentence, upper-case letters "
+               "and digits, 2 to " +
+               std::to_string(serial::SourceId::kMaxLength) + " of them, e.g. HCHDG)";
+      }
+      c.serial.heading_source = *h;
+      return std::nullopt;
+    };
+    s.show = [](const C& c) {
+      return in_quotes(serial::heading_source_name(c.serial.heading_source));
+    };
+    k.push_back(std::move(s));
+  }
   k.push_back(text_key(
       "serial.sensor_id", "--sensor-id",
       "Identity of the compass stored with its calibration (empty: the serial device path)",

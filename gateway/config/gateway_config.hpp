@@ -18,6 +18,7 @@
 #include "can/id_scheme.hpp"
 #include "can/message_catalog.hpp"
 #include "can/protocol_enums.hpp"
+#include "gateway/serial/heading_source.hpp"
 #include "gateway/serial/hmr3300_parser.hpp"
 #include "gateway/serial/protocol.hpp"
 
@@ -53,6 +54,9 @@ struct SerialSettings {
   std::optional<double> magnetometer_scale_uT;
   std::chrono::milliseconds no_data_timeout{1000};
   bool accept_missing_checksum = false;  // NMEA sentences without *hh
+  // Which heading sentences are used on a line with several (a multiplexer):
+  // serial::HeadingSourceLock, "auto" (first seen) by default.
+  serial::HeadingSourceSetting heading_source;
   // Identity of the physical compass recorded in the calibration file; empty: the device path.
   std::string sensor_id;
   // Command lines sent to the device after every (re)connect, in order, each with CR LF

@@ -20,6 +20,34 @@ can::SensorState sensor_state(serial::LinkState link, bool device_alarm) noexcep
   return device_alarm ? can::SensorState::device_alarm : can::SensorState::ok;
 }
 
+void SensorStateTracker::on_link(serial::LinkState link) noexcept {
+  if (link == serial::LinkState::disconnected) sample_seen_ = false;
+  link_ = link;
+}
+
+void SensorStateTracker::on_sample(bool device_alarm) noexcept {
+  sample_seen_ = true;
+  device_alarm_ = device_alarm;
+}
+
+can::SensorState SensorStateTracker::state() const noexcept {
+  if (link_ == serial::LinkState::connected && !sample_seen_) return can::SensorState::no_data;
+  return sensor_state(link_, device_alarm_);
+}
+
+can::SensorState OutputMessages::truthful(can::SensorState state) noexcept {
+  const bool live = state == can::SensorState::ok || state == can::SensorState::device_alarm;
+  if (!live) {
+    awaiting_sample_ = true;
+    stale_until_ = latest_ ? std::optional(latest_->sample_time) : std::nullopt;
+    return state;
+  }
+  if (awaiting_sample_ && latest_ && (!stale_until_ || latest_->sample_time > *stale_until_)) {
+    awaiting_sample_ = false;
+  }
+  return awaiting_sample_ ? can::SensorState::no_data : state;
+}
+
 const CarrierOutputs* OutputMessages::take_fresh(can::MessageKind kind) noexcept {
   if (!latest_) return nullptr;
   auto& used = last_used_[index(kind)];
@@ -37,9 +65,10 @@ std::uint8_t OutputMessages::next(can::MessageKind kind) noexcept {
 
 can::CompassHeadingMsg OutputMessages::heading(can::SensorState state) noexcept {
   can::CompassHeadingMsg m;
+  state = truthful(state);
   m.sensor_state = state;
   m.counter = next(can::MessageKind::compass_heading);
-  m.reference = latest_ ? latest_->reference : can::HeadingReference::magnetic;
+  m.reference = latest_ ? latest_->reference : configured_reference_;
   m.compensated = latest_ && latest_->compensated;
   // A stale or disconnected sensor must not look like a live one, whatever was cached.
   if (state != can::SensorState::ok && state != can::SensorState::device_alarm) {

@@ -18,6 +18,7 @@ serial::ReaderConfig reader_config(const GatewayConfig& c) {
   r.parser.os5000.require_checksum = !c.serial.accept_missing_checksum;
   r.parser.nmea.accept_hmr3000_replies = c.serial.protocol == serial::Protocol::hmr3000;
   r.timing.no_data_timeout = c.serial.no_data_timeout;
+  r.heading_source = c.serial.heading_source;
   r.init_sequence = c.serial.init_commands;
   return r;
 }

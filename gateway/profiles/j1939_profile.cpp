@@ -69,7 +69,8 @@ J1939Profile::J1939Profile(const GatewayConfig& config, const ProfileContext& co
           .preferred_address = context.kept_address.value_or(config.j1939.preferred_address),
           .candidates = nm::kJ1939SelfConfigurable,
           .accept_commanded_address = config.j1939.accept_commanded_address}),
-      tx_(tx_table(config), start) {}
+      tx_(tx_table(config), start),
+      outputs_(config.output.heading_reference) {}
 
 std::vector<std::uint32_t> J1939Profile::j1939_receive_pgns() const {
   return {kPgnRequest, kPgnAddressClaim, kPgnProprietaryA, kPgnCommandedAddress,

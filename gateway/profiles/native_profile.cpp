@@ -68,7 +68,9 @@ SessionEvent session_event(const can::CommandDecode& d) noexcept {
 }
 
 NativeProfile::NativeProfile(const GatewayConfig& config, Clock::time_point start)
-    : ids_(id_scheme(config.can)), tx_(tx_table(config), start) {}
+    : ids_(id_scheme(config.can)),
+      tx_(tx_table(config), start),
+      outputs_(config.output.heading_reference) {}
 
 std::vector<can_filter> NativeProfile::receive_filters() const {
   return can::gateway_receive_filters(ids_);

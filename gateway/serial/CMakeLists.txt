@@ -3,6 +3,7 @@
 # Independent of calib/: it speaks CompassSample (sensor frame; degrees, microtesla, g).
 add_library(cgw_serial STATIC
   device_path_watch.cpp
+  heading_source.cpp
   hmr3300_parser.cpp
   line_framer.cpp
   link_machine.cpp

@@ -7,9 +7,12 @@
 // *M field only; OS5000 can carry everything). The arrival time comes from an injected clock.
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -27,6 +30,9 @@ enum class DeviceStatus : std::uint16_t {
   field_warning = 1u << 4,    // magnitude outside the device's warn limits
   tilt_warning = 1u << 5,
   calibrating = 1u << 6,  // the device is in its own calibration/tuning mode
+  // The line's field is beyond any magnetometer (kFieldMagnitudeLimit_uT): a wrong scale or a
+  // corrupt line. The parser dropped the field and kept the rest of the line.
+  field_implausible = 1u << 7,
 };
 constexpr DeviceStatus operator|(DeviceStatus a, DeviceStatus b) noexcept {
   return static_cast<DeviceStatus>(static_cast<std::uint16_t>(a) | static_cast<std::uint16_t>(b));
@@ -37,6 +43,33 @@ constexpr bool has(DeviceStatus set, DeviceStatus flag) noexcept {
 
 // Which reference the device's own heading uses.
 enum class HeadingReference : std::uint8_t { magnetic, true_north };
+
+// The sentence a sample came from: its NMEA address, talker and formatter ("HCHDG", "24HDG") or
+// a proprietary one ("PTNTHPR"). Empty for protocols without sentence names (HMR3300, OS5000)
+// and for an address longer than kMaxLength. It tells heading sources apart on a line that a
+// multiplexer shares between instruments (gateway/serial/heading_source.hpp).
+class SourceId {
+ public:
+  static constexpr std::size_t kMaxLength = 8;
+
+  constexpr SourceId() noexcept = default;
+  // Empty when `address` is empty or longer than kMaxLength.
+  static constexpr SourceId of(std::string_view address) noexcept {
+    SourceId id;
+    if (address.size() > kMaxLength) return id;
+    for (std::size_t i = 0; i < address.size(); ++i)
+      id.text_[i] = address[i];
+    id.size_ = static_cast<std::uint8_t>(address.size());
+    return id;
+  }
+  constexpr std::string_view view() const noexcept { return {text_.data(), size_}; }
+  constexpr bool empty() const noexcept { return size_ == 0; }
+  friend constexpr bool operator==(const SourceId&, const SourceId&) = default;
+
+ private:
+  std::array<char, kMaxLength> text_{};
+  std::uint8_t size_ = 0;
+};
 
 struct CompassSample {
   Clock::time_point arrival{};
@@ -59,6 +92,7 @@ struct CompassSample {
   std::optional<double> temperature_degC;
 
   DeviceStatus status = DeviceStatus::none;
+  SourceId source;  // the sentence's address, when the protocol has one
 };
 
 // True when the sample carries at least one measurement (a status-only sample, e.g. an HMR3000

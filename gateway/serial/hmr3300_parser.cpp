@@ -47,7 +47,9 @@ ParseResult field_line(std::span<const std::string_view> f, Clock::time_point ar
   }
   CompassSample s;
   s.arrival = arrival;
-  s.field_sensor_uT = counts * options.field_uT_per_count;
+  // 32767 counts at the default 1/150 uT are 218 uT per axis: only a configured scale gets here.
+  set_field_if_plausible(s, counts * options.field_uT_per_count);
+  if (only_an_implausible_field(s)) return Rejection{RejectReason::implausible_field};
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 #include <span>
+#include <variant>
 
 #include "gateway/serial/nmea_checksum.hpp"
 #include "gateway/serial/physical_limits.hpp"
@@ -34,6 +35,7 @@ CompassSample new_sample(Clock::time_point arrival) noexcept {
 }
 
 ParseResult finish(const CompassSample& s) noexcept {
+  if (only_an_implausible_field(s)) return Rejection{RejectReason::implausible_field};
   if (!has_measurement(s) && s.status == DeviceStatus::none)
     return Rejection{RejectReason::no_value};
   return s;
@@ -93,9 +95,15 @@ ParseResult hdt_hdm(Fields f, Clock::time_point arrival, std::string_view indica
 
 enum class Transducer : std::uint8_t { pitch, roll, mag_x, mag_y, mag_z, other };
 
+// Vendors name the same angles differently: compasses say PITCH (or PTCH) and ROLL, sailing
+// instruments (B&G, gpsd's bundg_zeus_9.log) TRIM and HEEL. Heel is roll (starboard down
+// positive, as NMEA 0183 HRM's heel angle), trim is pitch (bow up positive). Either spelling
+// of one angle counts as that angle: a sentence carrying both is rejected as ambiguous.
 Transducer transducer(std::string_view name) noexcept {
-  if (iequals(name, "PITCH") || iequals(name, "PTCH")) return Transducer::pitch;
-  if (iequals(name, "ROLL")) return Transducer::roll;
+  if (iequals(name, "PITCH") || iequals(name, "PTCH") || iequals(name, "TRIM")) {
+    return Transducer::pitch;
+  }
+  if (iequals(name, "ROLL") || iequals(name, "HEEL")) return Transducer::roll;
   if (iequals(name, "MAGX")) return Transducer::mag_x;
   if (iequals(name, "MAGY")) return Transducer::mag_y;
   if (iequals(name, "MAGZ")) return Transducer::mag_z;
@@ -143,7 +151,8 @@ ParseResult xdr(Fields f, Clock::time_point arrival, const NmeaOptions& options)
     mag[index - static_cast<std::size_t>(Transducer::mag_x)] = v.value;
   }
   if (mag[0] && mag[1] && mag[2]) {
-    s.field_sensor_uT = Eigen::Vector3d(*mag[0], *mag[1], *mag[2]) * options.xdr_field_uT_per_unit;
+    set_field_if_plausible(
+        s, Eigen::Vector3d(*mag[0], *mag[1], *mag[2]) * options.xdr_field_uT_per_unit);
   }
   return finish(s);
 }
@@ -229,8 +238,8 @@ ParseResult ptntccd(Fields f, Clock::time_point arrival, const NmeaOptions& opti
   if (v[0].value) s.pitch_sensor_deg = std::atan(*v[0].value / 32768.0) * kRadToDeg;
   if (v[1].value) s.roll_sensor_deg = std::atan(*v[1].value / 32768.0) * kRadToDeg;
   if (v[2].value && v[3].value && v[4].value) {
-    s.field_sensor_uT =
-        Eigen::Vector3d(*v[2].value, *v[3].value, *v[4].value) * options.ccd_field_uT_per_unit;
+    set_field_if_plausible(
+        s, Eigen::Vector3d(*v[2].value, *v[3].value, *v[4].value) * options.ccd_field_uT_per_unit);
   } else if (v[2].value || v[3].value || v[4].value) {
     s.status = s.status | DeviceStatus::field_saturated;
   }
@@ -246,6 +255,26 @@ ParseResult hmr3000_reply(std::string_view text, const NmeaOptions& options) noe
   }
   return DeviceMessage{u.payload == "!0000" ? DeviceMessageKind::command_ack
                                             : DeviceMessageKind::config_reply};
+}
+
+// The sentence of address f[0], its fields verified as far as the framing goes.
+ParseResult sentence(Fields f, Clock::time_point arrival, const NmeaOptions& options) noexcept {
+  const std::string_view address = f[0];
+  if (address == "PTNTHPR") return ptnthpr(f, arrival, options);
+  if (address == "PTNTCCD") return ptntccd(f, arrival, options);
+  if (address == "PTNTRCD") {
+    if (f.size() != 11) return Rejection{RejectReason::wrong_field_count};
+    return DeviceMessage{DeviceMessageKind::raw_sentence};
+  }
+  if (address.size() != 5 || address.front() == 'P') {
+    return Rejection{RejectReason::unknown_sentence};
+  }
+  const std::string_view formatter = address.substr(2);
+  if (formatter == "HDG") return hdg(f, arrival);
+  if (formatter == "HDT") return hdt_hdm(f, arrival, "T", HeadingReference::true_north);
+  if (formatter == "HDM") return hdt_hdm(f, arrival, "M", HeadingReference::magnetic);
+  if (formatter == "XDR") return xdr(f, arrival, options);
+  return Rejection{RejectReason::unknown_sentence};
 }
 
 }  // namespace
@@ -266,24 +295,12 @@ ParseResult parse_nmea(std::string_view line, Clock::time_point arrival,
   const auto n = split_fields(u.payload, ',', storage);
   if (!n) return Rejection{RejectReason::wrong_field_count};
   const Fields f(storage.data(), *n);
-  const std::string_view address = f[0];
-  if (!valid_address(address)) return Rejection{RejectReason::unknown_sentence};
+  if (!valid_address(f[0])) return Rejection{RejectReason::unknown_sentence};
 
-  if (address == "PTNTHPR") return ptnthpr(f, arrival, options);
-  if (address == "PTNTCCD") return ptntccd(f, arrival, options);
-  if (address == "PTNTRCD") {
-    if (f.size() != 11) return Rejection{RejectReason::wrong_field_count};
-    return DeviceMessage{DeviceMessageKind::raw_sentence};
-  }
-  if (address.size() != 5 || address.front() == 'P') {
-    return Rejection{RejectReason::unknown_sentence};
-  }
-  const std::string_view formatter = address.substr(2);
-  if (formatter == "HDG") return hdg(f, arrival);
-  if (formatter == "HDT") return hdt_hdm(f, arrival, "T", HeadingReference::true_north);
-  if (formatter == "HDM") return hdt_hdm(f, arrival, "M", HeadingReference::magnetic);
-  if (formatter == "XDR") return xdr(f, arrival, options);
-  return Rejection{RejectReason::unknown_sentence};
+  ParseResult r = sentence(f, arrival, options);
+  // Which instrument said it, for a line that several share (heading_source.hpp).
+  if (auto* s = std::get_if<CompassSample>(&r)) s->source = SourceId::of(f[0]);
+  return r;
 }
 
 }  // namespace cgw::serial

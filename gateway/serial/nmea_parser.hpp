@@ -1,14 +1,16 @@
 // Parser of NMEA 0183 compass sentences, any talker id (docs/serial-input.md):
 //   $--HDG  heading (sensor, i.e. before deviation), deviation, variation
 //   $--HDT  true heading           $--HDM  magnetic heading
-//   $--XDR  transducer quadruplets; PITCH/PTCH, ROLL (type A, unit D) and MAGX/MAGY/MAGZ (type G,
-//           empty unit: milligauss by default, as the HMR3000 sends them) matched
-//           case-insensitively; other transducers are ignored; a null value means saturated
+//   $--XDR  transducer quadruplets; PITCH/PTCH/TRIM, ROLL/HEEL (type A, unit D) and
+//           MAGX/MAGY/MAGZ (type G, empty unit: milligauss by default, as the HMR3000 sends
+//           them) matched case-insensitively; other transducers (RUDDER, AIRTEMP, ...) are
+//           ignored; a null value means saturated
 //   $PTNTHPR  HMR3000 heading/pitch/roll with status letters (an alarm, L or P, makes that value
 //             unusable; warnings M/O and tuning C become status flags)
 //   $PTNTCCD  HMR3000 tilt counts (32768 tan angle), field, heading
 // The checksum is verified; a sentence without one is accepted only when configured. Output:
-// sensor frame, degrees and microtesla.
+// sensor frame, degrees and microtesla, and the sentence's address as the sample's source. A
+// field of impossible magnitude (physical_limits.hpp) is dropped and flagged field_implausible.
 #pragma once
 
 #include <cstdint>

@@ -103,12 +103,17 @@ ParseResult parse_os5000(std::string_view line, Clock::time_point arrival,
   s.roll_sensor_deg = get(Tag::R);
   s.temperature_degC = get(Tag::T);
   if (get(Tag::Mx) && get(Tag::My) && get(Tag::Mz)) {
-    s.field_sensor_uT =
-        Eigen::Vector3d(*get(Tag::Mx), *get(Tag::My), *get(Tag::Mz)) * options.field_uT_per_unit;
+    set_field_if_plausible(s, Eigen::Vector3d(*get(Tag::Mx), *get(Tag::My), *get(Tag::Mz)) *
+                                  options.field_uT_per_unit);
   }
   if (get(Tag::Ax) && get(Tag::Ay) && get(Tag::Az)) {
-    s.accel_sensor_g = Eigen::Vector3d(*get(Tag::Ax), *get(Tag::Ay), *get(Tag::Az));
+    // The device's Ax/Ay/Az are (sin P, cos P sin R, cos P cos R) of its own P and R at rest:
+    // in the manual's line P2.5 comes with Ax 0.045 Ay -0.245 Az 0.977, and those give
+    // back pitch 2.56 and roll -14.08 only read this way. That is the specific force on axes
+    // x forward, y left, z up; ours (z down, level at rest reads (0, 0, -1 g)) is (Ax, -Ay, -Az).
+    s.accel_sensor_g = Eigen::Vector3d(*get(Tag::Ax), -*get(Tag::Ay), -*get(Tag::Az));
   }
+  if (only_an_implausible_field(s)) return Rejection{RejectReason::implausible_field};
   if (!has_measurement(s)) return Rejection{RejectReason::no_value};
   return s;
 }

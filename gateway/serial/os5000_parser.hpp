@@ -6,6 +6,12 @@
 // field selection (`X` command) does not matter; unknown tags (an upper-case letter, then
 // lower-case ones) with a numeric value are ignored.
 // Checksum as NMEA. Output: sensor frame, degrees, microtesla, g.
+// Axes (docs/serial-input.md, "Axis and sign conventions"): Ax/Ay/Az are the specific force on
+// the device's x forward, y left, z up axes (Az = +1 g level at rest), so the sample carries
+// (Ax, -Ay, -Az); Mx/My/Mz are taken as they come [UNCONFIRMED: no published line with a
+// calibrated field confirms their signs]. A field whose magnitude is impossible
+// (kFieldMagnitudeLimit_uT; the manual's example under the default scale) is dropped and flagged
+// field_implausible; heading, pitch, roll and acceleration stay.
 #pragma once
 
 #include <string_view>
@@ -18,7 +24,7 @@ struct Os5000Options {
   bool require_checksum = true;
   // Mx/My/Mz -> microtesla. The values are milligauss only after the user has entered the local
   // horizontal field before a full calibration; otherwise the scale is arbitrary (the manual's
-  // example has Mx = 107977.90). Default: milligauss. No physical range check applies to them.
+  // example has Mx = 107977.90). Default: milligauss. Only the magnitude is checked.
   double field_uT_per_unit = 0.1;
 };
 

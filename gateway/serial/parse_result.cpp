@@ -26,6 +26,10 @@ std::string_view to_string(RejectReason r) noexcept {
       return "unknown_sentence";
     case RejectReason::no_value:
       return "no_value";
+    case RejectReason::implausible_field:
+      return "implausible_field";
+    case RejectReason::other_heading_source:
+      return "other_heading_source";
   }
   return "?";
 }

@@ -25,8 +25,14 @@ enum class RejectReason : std::uint8_t {
   unsupported_unit,   // an NMEA unit field we do not convert (XDR angle not in degrees, ...)
   unknown_sentence,   // an NMEA sentence or proprietary tag this parser does not handle
   no_value,           // well formed, but every value is null and no status is reported
+  // The line's only value is a field beyond kFieldMagnitudeLimit_uT (a wrong scale, usually).
+  // A line with other values keeps them: the field alone is dropped (field_implausible).
+  implausible_field,
+  // A heading sentence from another source than the one the reader locked onto on a line that
+  // carries several (gateway/serial/heading_source.hpp); assigned by the reader, not a parser.
+  other_heading_source,
 };
-inline constexpr std::size_t kRejectReasonCount = 11;
+inline constexpr std::size_t kRejectReasonCount = 13;
 
 std::string_view to_string(RejectReason r) noexcept;
 

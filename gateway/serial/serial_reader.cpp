@@ -106,7 +106,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
         wake_timer(io_),
         init_timer(io_),
         machine(config.timing),
-        framer(config.max_line_length) {}
+        framer(config.max_line_length),
+        heading_lock(config.heading_source) {}
 
   // ---- the state machine loop -----------------------------------------------------------
 
@@ -235,16 +236,26 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   void handle_line(std::string_view line) {
     const ParseResult result = parse_line(config.parser, line, clock());
     if (const auto* s = std::get_if<CompassSample>(&result)) {
+      const HeadingSourceLock::Verdict v = heading_lock.admit(*s);
+      if (v.event && cb.on_heading_source && !stopped) cb.on_heading_source(*v.event);
+      if (!v.use) {
+        reject(RejectReason::other_heading_source, line);
+        return;
+      }
       AtomicCounters::bump(counters.lines_accepted);
       if (has_measurement(*s)) feed(LinkEvent::valid_sample);
       if (cb.on_sample && !stopped) cb.on_sample(*s);  // on_state may have stopped us
     } else if (const auto* r = std::get_if<Rejection>(&result)) {
-      AtomicCounters::bump(counters.rejected[static_cast<std::size_t>(r->reason)]);
-      if (cb.on_rejected) cb.on_rejected(r->reason, line);
+      reject(r->reason, line);
     } else if (const auto* m = std::get_if<DeviceMessage>(&result)) {
       AtomicCounters::bump(counters.device_messages);
       if (cb.on_device_message) cb.on_device_message(*m, line);
     }
+  }
+
+  void reject(RejectReason reason, std::string_view line) {
+    AtomicCounters::bump(counters.rejected[static_cast<std::size_t>(reason)]);
+    if (cb.on_rejected) cb.on_rejected(reason, line);
   }
 
   // ---- writes ----------------------------------------------------------------------------------
@@ -342,6 +353,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   asio::steady_timer init_timer;
   LinkMachine machine;
   LineFramer framer;
+  // Kept across reconnects: the instruments on a multiplexed line stay the same.
+  HeadingSourceLock heading_lock;
   std::unique_ptr<DevicePathWatch> watch;
   std::array<char, 512> rx{};
   std::deque<PendingWrite> writes;

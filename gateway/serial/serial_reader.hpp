@@ -1,7 +1,8 @@
 // The compass's serial input on Boost.Asio: opens the device (2400..115200 baud, 8N1, raw),
 // frames lines (gateway/serial/line_framer.hpp), parses them with the configured protocol
 // (gateway/serial/protocol.hpp) and delivers CompassSamples (sensor frame; degrees, microtesla,
-// g) with arrival times from an injected clock. The link's life cycle (connected / no_data /
+// g) with arrival times from an injected clock; on a line with several heading sources it uses
+// one (gateway/serial/heading_source.hpp). The link's life cycle (connected / no_data /
 // disconnected, reopen with backoff, the init sequence after every (re)connect) is decided by
 // the pure LinkMachine (gateway/serial/link_machine.hpp); this class only performs its actions.
 //
@@ -21,6 +22,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "gateway/serial/compass_sample.hpp"
+#include "gateway/serial/heading_source.hpp"
 #include "gateway/serial/line_framer.hpp"
 #include "gateway/serial/link_machine.hpp"
 #include "gateway/serial/parse_result.hpp"
@@ -39,6 +41,9 @@ struct ReaderConfig {
   std::vector<std::string> init_sequence;
   std::chrono::milliseconds init_command_gap{100};
   LinkTiming timing;
+  // Which heading sentences are used when the line carries several (heading_source.hpp); the
+  // others are rejected as other_heading_source.
+  HeadingSourceSetting heading_source;
   bool watch_device_path = true;    // inotify hint for a fast reconnect
   bool flush_input_on_open = true;  // drop bytes the driver buffered before we opened
 };
@@ -58,6 +63,9 @@ struct ReaderCallbacks {
   // Optional: expected device traffic and rejected lines, with the line (valid during the call).
   std::function<void(const DeviceMessage&, std::string_view line)> on_device_message;
   std::function<void(RejectReason, std::string_view line)> on_rejected;
+  // Optional: the heading source locked, replaced, or another one ignored (once each, not per
+  // line): worth a log line at info level.
+  std::function<void(const HeadingSourceEvent&)> on_heading_source;
 };
 
 class SerialReader {

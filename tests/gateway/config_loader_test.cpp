@@ -209,6 +209,8 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "2.5",
       "--accept-missing-checksum",
       "yes",
+      "--heading-source",
+      "04HDM",
       "--sensor-id",
       "SN1234",
       "--init-command",
@@ -328,6 +330,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.serial.magnetometer_scale_uT = 0.25;
   e.serial.no_data_timeout = std::chrono::milliseconds(2500);
   e.serial.accept_missing_checksum = true;
+  e.serial.heading_source = *serial::heading_source_from_name("04HDM");
   e.serial.sensor_id = "SN1234";
   e.serial.init_commands = {"*S", "#FA0.3=1*26"};
   e.can.interface = "vcan1";
@@ -379,7 +382,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.j1939.calibration_stale_days = 30;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 61u);
+  EXPECT_EQ(config_keys().size(), 62u);
 }
 
 struct BadValue {

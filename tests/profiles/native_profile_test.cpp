@@ -73,4 +73,42 @@ TEST(NativeProfile, HealthCountsArePerPeriod) {
   EXPECT_EQ(counts[0], 15u);
 }
 
+// Issue 11, item 10: RequestStatus with no calibration answered Quality = Rejected. A result
+// without a report goes out with every signal not-available, Quality (raw 15) included.
+TEST(NativeProfile, NotAvailableIsNotOkInTheResultWithoutACalibration) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  ProfileOutput out;
+  p.on_result(cgw::gateway::PublishResult{}, out);
+  ASSERT_EQ(out.frames.size(), 1u);
+  EXPECT_EQ((out.frames[0].frame.data[7] >> 2) & 0x0F, 0x0F) << "Quality raw 15";
+  const auto d = cgw::can::decode<cgw::can::CalibrationResultMsg>(out.frames[0].frame, p.ids());
+  ASSERT_TRUE(d);
+  EXPECT_FALSE(d->quality);
+  EXPECT_FALSE(d->alpha_deg);
+  EXPECT_FALSE(d->active);
+}
+
+// Issue 11, item 10: the first CompassHeading after start said SensorState Ok with every value
+// not-available, and Magnetic whatever the configuration said.
+TEST(NativeProfile, NotAvailableIsNotOkInTheFirstHeading) {
+  GatewayConfig c;
+  c.output.heading_reference = cgw::can::HeadingReference::true_north;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest;
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.sensor_state = cgw::can::SensorState::ok;  // even if the wiring said Ok
+  ProfileOutput out;
+  p.on_tick(g, t0 + 1s, out);
+  std::optional<cgw::can::CompassHeadingMsg> h;
+  for (const auto& f : out.frames) {
+    if (auto d = cgw::can::decode<cgw::can::CompassHeadingMsg>(f.frame, p.ids())) h = d;
+  }
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->sensor_state, cgw::can::SensorState::no_data);
+  EXPECT_EQ(h->reference, cgw::can::HeadingReference::true_north);
+  EXPECT_FALSE(h->heading_deg);
+}
+
 }  // namespace

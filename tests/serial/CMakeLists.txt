@@ -2,7 +2,7 @@
 # pseudo-terminals work without CAN. docs/serial-input.md gives the ctest -R line for all of them.
 # (cgw_add_unit_test labels every case `unit`; select these with ctest -R.)
 cgw_add_unit_test(serial_parsers_test
-  SOURCES parsers_test.cpp golden_file.cpp
+  SOURCES parsers_test.cpp golden_file.cpp heading_source_test.cpp
   LIBS cgw::serial)
 cgw_add_unit_test(serial_framing_test
   SOURCES framing_test.cpp

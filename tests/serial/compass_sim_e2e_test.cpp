@@ -218,16 +218,23 @@ TEST(SimNmea, ChecksumFaultsAndGarbageAreRejectedValidLinesArrive) {
   ReaderHarness h(reader_config(link, Protocol::nmea));
   ASSERT_TRUE(h.wait_state(LinkState::disconnected, 1, 20000ms));
   const ReaderCounters c = h.reader().counters();
-  const double lines =
-      static_cast<double>(c.lines_accepted + c.rejected_for(RejectReason::bad_checksum));
-  std::printf("nmea faults: %llu accepted, %llu bad checksum (%.1f%%), %llu other rejections\n",
-              static_cast<unsigned long long>(c.lines_accepted),
-              static_cast<unsigned long long>(c.rejected_for(RejectReason::bad_checksum)),
-              100.0 * static_cast<double>(c.rejected_for(RejectReason::bad_checksum)) / lines,
-              static_cast<unsigned long long>(c.rejected_total() -
-                                              c.rejected_for(RejectReason::bad_checksum)));
-  // 4 s x 25 Hz x 4 sentences (HDG, HDM, HDT, XDR) = 400 lines, 20 % with a wrong checksum.
-  EXPECT_GT(c.lines_accepted, 260u);
+  const std::uint64_t other_source = c.rejected_for(RejectReason::other_heading_source);
+  const double lines = static_cast<double>(
+      c.lines_accepted + c.rejected_for(RejectReason::bad_checksum) + other_source);
+  std::printf(
+      "nmea faults: %llu accepted, %llu bad checksum (%.1f%%), %llu of the other heading "
+      "sentences, %llu other rejections\n",
+      static_cast<unsigned long long>(c.lines_accepted),
+      static_cast<unsigned long long>(c.rejected_for(RejectReason::bad_checksum)),
+      100.0 * static_cast<double>(c.rejected_for(RejectReason::bad_checksum)) / lines,
+      static_cast<unsigned long long>(other_source),
+      static_cast<unsigned long long>(c.rejected_total() -
+                                      c.rejected_for(RejectReason::bad_checksum) - other_source));
+  // 4 s x 25 Hz x 4 sentences (HDG, HDM, HDT, XDR) = 400 lines, 20 % with a wrong checksum. The
+  // three heading sentences are one compass's: the reader uses the first one it sees
+  // (heading_source.hpp), so about 80 valid lines each of XDR and that one are accepted.
+  EXPECT_GT(c.lines_accepted, 130u);
+  EXPECT_GT(other_source, 130u);
   EXPECT_GE(lines, 390.0);
   EXPECT_EQ(c.rejected_for(RejectReason::no_value), 0u);
   EXPECT_NEAR(static_cast<double>(c.rejected_for(RejectReason::bad_checksum)) / lines, 0.2, 0.07);

@@ -67,7 +67,7 @@ std::optional<Eigen::Vector3d> vector_of(const std::string& v) {
 }
 
 std::string status_text(DeviceStatus s) {
-  static const std::array<std::pair<DeviceStatus, const char*>, 7> names{{
+  static const std::array<std::pair<DeviceStatus, const char*>, 8> names{{
       {DeviceStatus::heading_alarm, "heading_alarm"},
       {DeviceStatus::pitch_alarm, "pitch_alarm"},
       {DeviceStatus::roll_alarm, "roll_alarm"},
@@ -75,6 +75,7 @@ std::string status_text(DeviceStatus s) {
       {DeviceStatus::field_warning, "field_warning"},
       {DeviceStatus::tilt_warning, "tilt_warning"},
       {DeviceStatus::calibrating, "calibrating"},
+      {DeviceStatus::field_implausible, "field_implausible"},
   }};
   std::string out;
   for (const auto& [flag, name] : names) {
@@ -207,6 +208,7 @@ std::string describe(const ParseResult& r) {
     if (s->field_sensor_uT) o << " field_uT=" << s->field_sensor_uT->transpose();
     if (s->accel_sensor_g) o << " accel_g=" << s->accel_sensor_g->transpose();
     if (s->status != DeviceStatus::none) o << " status=" << status_text(s->status);
+    if (!s->source.empty()) o << " source=" << s->source.view();
   } else if (const auto* j = std::get_if<Rejection>(&r)) {
     o << "reject=" << to_string(j->reason);
   } else {
@@ -249,10 +251,14 @@ void check_expectation(const ParseResult& result, std::string_view expectation) 
   const std::string ref = want.count("ref") ? want["ref"] : "magnetic";
   EXPECT_EQ(s->heading_reference == HeadingReference::true_north ? "true" : "magnetic", ref);
   EXPECT_EQ(status_text(s->status), want.count("status") ? want["status"] : "none");
+  // The sentence address, checked where the expectation names it.
+  if (const auto it = want.find("source"); it != want.end()) {
+    EXPECT_EQ(s->source.view(), it->second);
+  }
   for (const auto& [k, v] : want) {
-    static const std::array<std::string_view, 11> known{
+    static const std::array<std::string_view, 12> known{
         "heading",  "pitch",   "roll", "temperature", "deviation", "variation",
-        "field_uT", "accel_g", "ref",  "status",      "reject"};
+        "field_uT", "accel_g", "ref",  "status",      "reject",    "source"};
     EXPECT_NE(std::find(known.begin(), known.end(), k), known.end()) << "unknown key " << k;
   }
 }

@@ -1,5 +1,7 @@
 // Golden lines per protocol (tests/data/serial/*.golden), the hostile lines that every protocol
 // must reject (tests/data/serial/hostile_lines.tsv), and the helpers the parsers share.
+#include <cmath>
+#include <numbers>
 #include <string>
 #include <variant>
 
@@ -7,6 +9,7 @@
 
 #include "gateway/serial/line_framer.hpp"
 #include "gateway/serial/nmea_checksum.hpp"
+#include "gateway/serial/physical_limits.hpp"
 #include "gateway/serial/protocol.hpp"
 #include "gateway/serial/text_fields.hpp"
 #include "tests/serial/golden_file.hpp"
@@ -172,6 +175,66 @@ TEST(ProtocolSelection, Hmr3000RepliesOnlyUnderHmr3000) {
   c.protocol = Protocol::nmea;
   EXPECT_EQ(std::get<Rejection>(parse_line(c, "#!0000*21", kArrival)).reason,
             RejectReason::unknown_sentence);
+}
+
+// ---- axis and sign conventions, against the device's own values in the same line ----------
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Pitch and roll of a specific force in our sensor frame (docs/conventions.md: x forward,
+// y right, z down; at rest the force points up, so down = -f).
+struct Tilt {
+  double pitch_deg, roll_deg;
+};
+Tilt tilt_of_specific_force(const Eigen::Vector3d& f) {
+  const Eigen::Vector3d d = -f.normalized();
+  return {std::atan2(-d.x(), std::hypot(d.y(), d.z())) * kRadToDeg,
+          std::atan2(d.y(), d.z()) * kRadToDeg};
+}
+
+// Issue 11, item 7: the OS5000 manual's line was published with roll 165.92 although the device
+// says -14.0 and its own accelerometer agrees with it.
+TEST(RealLinesParsed, Os5000AccelerometerConvention) {
+  ParserConfig c;
+  c.protocol = Protocol::os5000;
+  const ParseResult r = parse_line(
+      c, "$C212.4P2.5R-14.0T28.4Mx107977.90My-79422.00Mz173.27Ax0.045Ay-0.245Az0.977*3A", kArrival);
+  const auto* s = std::get_if<CompassSample>(&r);
+  ASSERT_NE(s, nullptr) << describe(r);
+  ASSERT_TRUE(s->accel_sensor_g && s->pitch_sensor_deg && s->roll_sensor_deg);
+  const Tilt t = tilt_of_specific_force(*s->accel_sensor_g);
+  // The device rounds P and R to 0.1 and Ax..Az to 0.001 g: they agree within 0.1 degrees.
+  EXPECT_NEAR(t.pitch_deg, *s->pitch_sensor_deg, 0.1);
+  EXPECT_NEAR(t.roll_deg, *s->roll_sensor_deg, 0.1);
+  // At rest the magnitude is 1 g (1.008 here).
+  EXPECT_NEAR(s->accel_sensor_g->norm(), 1.0, 0.02);
+  // Its field read as milligauss is 13 400 uT, which no magnetometer measures: not used.
+  EXPECT_FALSE(s->field_sensor_uT);
+  EXPECT_TRUE(has(s->status, DeviceStatus::field_implausible));
+}
+
+TEST(RealLinesParsed, ImpossibleFieldMagnitudeIsNotUsed) {
+  ParserConfig c;
+  c.protocol = Protocol::nmea;
+  c.nmea.require_checksum = false;
+  // XDR MAGX in milligauss: 10000 mG = 1000 uT is the limit itself, still used; 10001 is not.
+  const auto at = [&](const char* magx) {
+    return parse_line(
+        c,
+        std::string("$HCXDR,A,1.0,D,PITCH,A,2.0,D,ROLL,G,") + magx + ",,MAGX,G,0,,MAGY,G,0,,MAGZ",
+        kArrival);
+  };
+  const ParseResult limit = at("10000");
+  ASSERT_TRUE(std::holds_alternative<CompassSample>(limit));
+  ASSERT_TRUE(std::get<CompassSample>(limit).field_sensor_uT);
+  EXPECT_DOUBLE_EQ(std::get<CompassSample>(limit).field_sensor_uT->x(), kFieldMagnitudeLimit_uT);
+  const ParseResult over = at("10001");
+  ASSERT_TRUE(std::holds_alternative<CompassSample>(over));
+  EXPECT_FALSE(std::get<CompassSample>(over).field_sensor_uT);
+  EXPECT_EQ(std::get<CompassSample>(over).pitch_sensor_deg, 1.0) << "the tilt stays usable";
+  EXPECT_TRUE(has(std::get<CompassSample>(over).status, DeviceStatus::field_implausible));
+  EXPECT_EQ(to_string(RejectReason::implausible_field), "implausible_field");
+  EXPECT_EQ(to_string(RejectReason::other_heading_source), "other_heading_source");
 }
 
 }  // namespace

@@ -38,6 +38,11 @@ class ReaderHarness {
       states_.push_back({c.state, SteadyClock::now(), c.cause});
       changed_.notify_all();
     };
+    cb.on_heading_source = [this](const HeadingSourceEvent& e) {
+      std::lock_guard lock(mutex_);
+      heading_events_.push_back(e);
+      changed_.notify_all();
+    };
     reader_ = std::make_unique<SerialReader>(io_, std::move(config), std::move(cb));
     thread_ = std::thread([this] { io_.run(); });
     reader_->start();
@@ -95,6 +100,10 @@ class ReaderHarness {
     std::lock_guard lock(mutex_);
     return states_;
   }
+  std::vector<HeadingSourceEvent> heading_events() {
+    std::lock_guard lock(mutex_);
+    return heading_events_;
+  }
   SerialReader& reader() { return *reader_; }
 
  private:
@@ -105,6 +114,7 @@ class ReaderHarness {
   std::condition_variable_any changed_;
   std::vector<CompassSample> samples_;
   std::vector<StateEvent> states_;
+  std::vector<HeadingSourceEvent> heading_events_;
   std::unique_ptr<SerialReader> reader_;
   std::thread thread_;
 };

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "gateway/serial/serial_reader.hpp"
+#include "tests/serial/log_lines.hpp"
 #include "tests/serial/reader_harness.hpp"
 #include "tests/serial/test_pty.hpp"
 
@@ -242,6 +243,36 @@ TEST_F(ReaderPty, DeviceMessagesAreNotErrors) {
   const ReaderCounters c = h.reader().counters();
   EXPECT_EQ(c.device_messages, 2u);
   EXPECT_EQ(c.rejected_total(), 0u);
+}
+
+// Issue 11, item 8, through the reader: the multiplexer's log (two instruments' headings in
+// turn) gives one heading, the other source's lines are counted, and each source is named once.
+TEST_F(ReaderPty, TwoHeadingSourcesOnOneLineGiveOneHeading) {
+  TestPty pty(link);
+  ReaderConfig c = config();
+  c.parser.protocol = Protocol::nmea;
+  ReaderHarness h(c);
+  ASSERT_TRUE(h.wait_state(LinkState::connected));
+  std::string all;
+  for (const std::string& line : log_lines("n2kd-183-merrimac.nmea"))
+    all += line + "\r\n";
+  pty.write(all);
+  ASSERT_TRUE(h.wait([&] {
+    const ReaderCounters n = h.reader().counters();
+    return n.lines_accepted + n.rejected_total() >= 30;
+  }));
+  for (const CompassSample& s : h.samples()) {
+    EXPECT_EQ(s.source.view(), "24HDG");
+    EXPECT_EQ(s.heading_sensor_deg, 182.1);
+  }
+  const ReaderCounters n = h.reader().counters();
+  EXPECT_EQ(n.lines_accepted, 7u);
+  EXPECT_EQ(n.rejected_for(RejectReason::other_heading_source), 13u);
+  EXPECT_EQ(n.rejected_for(RejectReason::unknown_sentence), 10u);  // wind, depth
+  const auto events = h.heading_events();
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(describe(events[0]), "heading source: using 24HDG (the first one seen)");
+  EXPECT_EQ(events[1].source.view(), "04HDM");
 }
 
 TEST_F(ReaderPty, MissingDeviceIsRetriedAndCounted) {

@@ -123,7 +123,9 @@ std::string format_sentence(Sentence s, const DeviceReading& r, const FormatOpti
                   fixed(heading, 1));
     }
     case Sentence::os5000: {
-      const Eigen::Vector3d& a = r.accel_sensor_g;
+      // The device's axes are x forward, y left, z up (gateway/serial/os5000_parser.cpp): ours
+      // (z down) with y and z negated, so that a level device says Az +1 g as the real one does.
+      const Eigen::Vector3d a(r.accel_sensor_g.x(), -r.accel_sensor_g.y(), -r.accel_sensor_g.z());
       return nmea("C" + fixed(heading, 1) + "P" + fixed(r.pitch_deg, 1) + "R" +
                   fixed(r.roll_deg, 1) + "T" + fixed(o.temperature_degC, 1) + "Mx" +
                   fixed(b.x() * 10.0, 2) + "My" + fixed(b.y() * 10.0, 2) + "Mz" +

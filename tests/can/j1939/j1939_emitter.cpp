@@ -204,7 +204,7 @@ void native_messages(Emitter& e) {
          {"Beta", sig(c.beta_deg)},
          {"SigmaAlpha", sig(c.sigma_alpha_deg)},
          {"SigmaBeta", sig(c.sigma_beta_deg)},
-         {"Quality", enum_sig(c.quality)},
+         {"Quality", enum_sig(*c.quality)},
          {"Active", flag_sig(c.active)}});
   const GatewayHealthMsg g{.uptime_s = 86400,
                            .sensor_state = SensorState::ok,

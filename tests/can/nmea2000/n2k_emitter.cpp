@@ -391,13 +391,13 @@ void proprietary_pgns(Emitter& e) {
     json s = header_signals();
     s["Alpha"] = sig(m.alpha_deg);
     s["Beta"] = sig(m.beta_deg);
-    s["Quality"] = enum_sig(m.quality);
+    s["Quality"] = enum_sig(*m.quality);
     s["Active"] = flag_sig(m.active);
     e.add("CalibrationResult/" + label, f[0], proprietary_canboat(f[0]), s, "CalibrationResult");
     json t = header_signals();
     t["SigmaAlpha"] = sig(m.sigma_alpha_deg);
     t["SigmaBeta"] = sig(m.sigma_beta_deg);
-    t["Quality"] = enum_sig(m.quality);
+    t["Quality"] = enum_sig(*m.quality);
     t["Active"] = flag_sig(m.active);
     e.add("CalibrationResultSigma/" + label, f[1], proprietary_canboat(f[1]), t,
           "CalibrationResultSigma");
