@@ -6,8 +6,9 @@
 // address to persist. It never reads a clock or touches a socket, so tests drive it directly.
 //
 // What every profile guarantees: malformed or foreign frames change nothing; every command frame
-// addressed to the gateway becomes exactly one session event (so it gets exactly one answer);
-// a value without a fresh sample goes out as not-available, never as a repeat.
+// addressed to the gateway and within its sender's budget becomes exactly one session event (so
+// it gets exactly one answer); a value without a fresh sample goes out as not-available, never as
+// a repeat.
 //
 // Units: as in gateway/pipeline/carrier_outputs.hpp (degrees, microtesla, carrier frame); each
 // profile converts to its network's units (NMEA 2000: radians) in its own encoders.
@@ -57,7 +58,16 @@ struct GatewaySnapshot {
   std::uint64_t serial_lines_rejected = 0;
   std::uint64_t can_frames_dropped = 0;
   std::uint64_t commands_rejected = 0;
+  // Received frames lost before the gateway saw them: the kernel's receive queue overflowed
+  // (SO_RXQ_OVFL), or the sender exceeded its command budget (gateway/profiles/command_budget.hpp).
+  std::uint64_t can_rx_dropped_kernel = 0;
+  std::uint64_t commands_dropped_budget = 0;
 };
+
+// Who sent a frame that asks the gateway for an answer (a command, a request): the key of the
+// per-source command budget. 0..253: the sender's source address; kUnaddressedSource for
+// networks whose frames carry none (native 11-bit identifiers).
+inline constexpr std::uint16_t kUnaddressedSource = 256;
 
 // Which socket a profile speaks through: raw CAN frames (CAN_RAW), or parameter groups on the
 // kernel's J1939 stack (CAN_J1939), which does the transport protocol and address tracking.
@@ -97,6 +107,18 @@ class NetworkProfile {
 
   // A parameter group from the kernel's J1939 stack (J1939 profiles only).
   virtual void on_j1939(const can::j1939::J1939Message&, Clock::time_point, ProfileOutput&) {}
+
+  // The sender of a frame that on_frame/on_j1939 would answer (a command or request addressed to
+  // us, malformed ones included), else nullopt (address claims, foreign frames). Cheap and
+  // side-effect free: the wiring asks it before on_frame to apply the per-source command budget,
+  // so that a flood costs a classification, not a decode, an answer and a log line.
+  virtual std::optional<std::uint16_t> answer_source(const can::ReceivedFrame&) const noexcept {
+    return std::nullopt;
+  }
+  virtual std::optional<std::uint16_t> answer_source(
+      const can::j1939::J1939Message&) const noexcept {
+    return std::nullopt;
+  }
 
   // Every new pipeline output as it is produced (SIDs, the rate of turn), `now` = its time.
   virtual void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) = 0;
