@@ -22,6 +22,7 @@ add_library(cgw_gateway_core STATIC
   config/config_loader.cpp
   config/settings_from_config.cpp
   config/strict_parse.cpp
+  logging/counter_summary.cpp
   logging/logging.cpp
   persistence/address_store.cpp
   persistence/atomic_file.cpp
@@ -44,6 +45,7 @@ add_library(cgw_gateway STATIC
   pipeline/reader_settings.cpp
   pipeline/sample_processor.cpp
   pipeline/sensor_mode_keeper.cpp
+  profiles/command_budget.cpp
   profiles/j1939_profile.cpp
   profiles/make_profile.cpp
   profiles/native_profile.cpp

@@ -14,9 +14,11 @@
 
 #include "calib/estimate.hpp"
 #include "can/j1939/j1939_transport.hpp"
+#include "can/protocol_enum_names.hpp"
 #include "can/socket_can_transport.hpp"
 #include "gateway/calibration/calibration_session.hpp"
 #include "gateway/config/settings_from_config.hpp"
+#include "gateway/logging/counter_summary.hpp"
 #include "gateway/persistence/address_store.hpp"
 #include "gateway/persistence/atomic_file.hpp"
 #include "gateway/persistence/calibration_store.hpp"
@@ -25,6 +27,7 @@
 #include "gateway/pipeline/reader_settings.hpp"
 #include "gateway/pipeline/sample_processor.hpp"
 #include "gateway/pipeline/sensor_mode_keeper.hpp"
+#include "gateway/profiles/command_budget.hpp"
 #include "gateway/profiles/make_profile.hpp"
 #include "gateway/serial/serial_reader.hpp"
 
@@ -51,6 +54,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
         address_file_(address_file_path(config_.calibration.file,
                                         profiles::kept_state_name(config_.can.profile))),
         profile_(profiles::make_profile(config_, profile_context(), started_)),
+        budget_({config_.can.command_budget_per_s, config_.can.command_budget_burst}),
         tx_timer_(io),
         session_timer_(io),
         signals_(io, SIGINT, SIGTERM),
@@ -195,20 +199,28 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     run_session(SensorStateChanged{sensor_state(c.state, false)});
   }
 
+  // A frame that asks for an answer first passes its sender's budget: over it, the frame costs
+  // this check and a counter (summarised in the log), not a decode, an ack and a log line.
   void on_frame(const can::ReceivedFrame& rf) {
+    const auto now = Clock::now();
+    if (const auto src = profile_->answer_source(rf); src && !budget_.admit(*src, now)) return;
     profiles::ProfileOutput out;
-    profile_->on_frame(rf, Clock::now(), out);
+    profile_->on_frame(rf, now, out);
     perform(out);
   }
 
   void on_j1939(const can::j1939::J1939Message& m) {
+    const auto now = Clock::now();
+    if (const auto src = profile_->answer_source(m); src && !budget_.admit(*src, now)) return;
     profiles::ProfileOutput out;
-    profile_->on_j1939(m, Clock::now(), out);
+    profile_->on_j1939(m, now, out);
     perform(out);
   }
 
   void on_bus_state(can::BusState s) {
-    if (s != bus_state_) log_->warn("CAN: bus state {}", static_cast<int>(s));
+    if (s == bus_state_) return;
+    const auto level = s == can::BusState::active ? spdlog::level::info : spdlog::level::warn;
+    log_->log(level, "CAN: bus state {} (was {})", can::wire_name(s), can::wire_name(bus_state_));
     bus_state_ = s;
   }
 
@@ -386,8 +398,11 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     tx_timer_.async_wait([self](boost::system::error_code ec) {
       if (ec || self->stopped_) return;
       profiles::ProfileOutput out;
-      self->profile_->on_tick(self->snapshot(), Clock::now(), out);
+      const auto now = Clock::now();
+      const profiles::GatewaySnapshot g = self->snapshot();
+      self->profile_->on_tick(g, now, out);
       self->perform(out);
+      self->log_summaries(g, now);
       self->arm_tx();
     });
   }
@@ -416,7 +431,22 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
       }
     }
     g.commands_rejected = commands_rejected_;
+    g.commands_dropped_budget = budget_.dropped();
+    g.can_rx_dropped_kernel = can_ ? can_->counters().rx_queue_overflow_drops
+                                   : j1939_->counters().rx_queue_overflow_drops;
     return g;
+  }
+
+  void log_summaries(const profiles::GatewaySnapshot& g, Clock::time_point now) {
+    SummaryCounters c;
+    c.commands_rejected = g.commands_rejected;
+    c.commands_dropped_budget = g.commands_dropped_budget;
+    c.can_rx_dropped_kernel = g.can_rx_dropped_kernel;
+    c.can_error_frames = can_ ? can_->counters().error_frames : 0;
+    c.can_frames_dropped = g.can_frames_dropped;
+    c.serial_lines_rejected = g.serial_lines_rejected;
+    for (const std::string& line : summary_.due(c, now))
+      log_->warn("{}", line);
   }
 
   can::CalibrationFileState calibration_file_state() const {
@@ -476,6 +506,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   Clock::time_point started_;
   std::filesystem::path address_file_;  // what a claiming profile keeps across restarts
   std::unique_ptr<profiles::NetworkProfile> profile_;
+  profiles::CommandBudget budget_;
+  CounterSummary summary_;
   std::optional<CarrierOutputs> latest_;
   boost::asio::steady_timer tx_timer_;
   boost::asio::steady_timer session_timer_;

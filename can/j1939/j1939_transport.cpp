@@ -60,6 +60,11 @@ class J1939Transport::Impl : public std::enable_shared_from_this<Impl> {
     if (::setsockopt(fd, SOL_SOCKET, SO_TIMESTAMP, &one, sizeof one) < 0) {
       throw sys_error(errno, "J1939 socket: SO_TIMESTAMP");
     }
+    // The kernel's count of messages dropped on a full receive queue, with every message: a
+    // flood must not make lost commands silent (GatewayDrops.CanRxDroppedKernel).
+    if (::setsockopt(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one) < 0) {
+      throw sys_error(errno, "J1939 socket: SO_RXQ_OVFL");
+    }
     std::vector<j1939_filter> filters;
     for (std::uint32_t pgn : config_.pgns) {
       j1939_filter f{};
@@ -240,6 +245,10 @@ class J1939Transport::Impl : public std::enable_shared_from_this<Impl> {
           std::memcpy(&m.destination, CMSG_DATA(c), 1);
         } else if (c->cmsg_level == SOL_CAN_J1939 && c->cmsg_type == SCM_J1939_PRIO) {
           std::memcpy(&m.priority, CMSG_DATA(c), 1);
+        } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+          std::uint32_t dropped = 0;  // cumulative since the socket was opened
+          std::memcpy(&dropped, CMSG_DATA(c), sizeof dropped);
+          counters_.rx_queue_overflow_drops = dropped;
         } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMP) {
           timeval tv{};
           std::memcpy(&tv, CMSG_DATA(c), sizeof tv);

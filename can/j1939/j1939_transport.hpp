@@ -37,11 +37,12 @@ struct J1939TransportConfig {
 struct J1939Counters {
   std::uint64_t sent = 0;
   std::uint64_t received = 0;
-  std::uint64_t retried = 0;           // EAGAIN / ENOBUFS, kept and retried
-  std::uint64_t dropped = 0;           // queue full, or an error that no retry can mend
-  std::uint64_t not_claimed = 0;       // refused by the stack: our address not (yet) valid
-  std::uint64_t receive_errors = 0;    // unexpected receive errors
-  std::uint64_t link_down_events = 0;  // ENETDOWN
+  std::uint64_t retried = 0;                  // EAGAIN / ENOBUFS, kept and retried
+  std::uint64_t dropped = 0;                  // queue full, or an error that no retry can mend
+  std::uint64_t not_claimed = 0;              // refused by the stack: our address not (yet) valid
+  std::uint64_t receive_errors = 0;           // unexpected receive errors
+  std::uint64_t link_down_events = 0;         // ENETDOWN
+  std::uint64_t rx_queue_overflow_drops = 0;  // SO_RXQ_OVFL: the kernel dropped messages for us
 };
 
 class J1939Transport {

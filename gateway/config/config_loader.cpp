@@ -407,6 +407,15 @@ std::vector<KeySpec> make_specs() {
   k.push_back(bool_key(
       "can.extended_ids", "--extended-ids", "Use 29-bit CAN IDs",
       [](auto& c) -> auto& { return c.can.extended_ids; }));
+  k.push_back(number_key(
+      "can.command_budget_per_s", "--command-budget",
+      "Commands and requests answered per second per sender after the burst; the excess is "
+      "dropped and counted (0: unlimited)",
+      [](auto& c) -> auto& { return c.can.command_budget_per_s; }, 0.0, 10000.0, false));
+  k.push_back(integer_key<std::uint32_t>(
+      "can.command_budget_burst", "--command-burst",
+      "Commands and requests a sender may send at once before the per-second budget applies",
+      [](auto& c) -> auto& { return c.can.command_budget_burst; }, 1, 10000));
 
   // [rates]
   auto rate = [&k](std::string name, std::string flag, std::string desc, double RateSettings::*m) {

@@ -77,6 +77,10 @@ struct CanSettings {
   // Unset: the default base of the frame format (can/id_scheme.hpp), which the shipped DBC uses.
   std::optional<std::uint32_t> base_id;
   bool extended_ids = false;
+  // Per-sender budget for frames the gateway answers (commands, requests), every profile
+  // (gateway/profiles/command_budget.hpp): answers per second after a burst; 0 = unlimited.
+  double command_budget_per_s = 50.0;
+  std::uint32_t command_budget_burst = 20;
 
   friend bool operator==(const CanSettings&, const CanSettings&) = default;
 };

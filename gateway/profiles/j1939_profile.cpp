@@ -102,6 +102,18 @@ void J1939Profile::run_claimer(const nm::ClaimEvent& e, Clock::time_point now, P
   }
 }
 
+// Requests (to us or to all) and commands addressed to us: each would be answered.
+std::optional<std::uint16_t> J1939Profile::answer_source(const j::J1939Message& m) const noexcept {
+  const std::optional<std::uint8_t> own = claimer_.address();
+  if (!own) return std::nullopt;
+  const bool to_us = m.destination == *own;
+  if ((m.pgn == kPgnRequest && (to_us || m.destination == j::kGlobalAddress)) ||
+      (m.pgn == kPgnProprietaryA && to_us)) {
+    return m.source;
+  }
+  return std::nullopt;
+}
+
 void J1939Profile::on_j1939(const j::J1939Message& m, Clock::time_point now, ProfileOutput& out) {
   const std::optional<std::uint8_t> own = claimer_.address();
   switch (m.pgn) {

@@ -49,6 +49,8 @@ class J1939Profile final : public NetworkProfile {
 
   void start(Clock::time_point now, ProfileOutput& out) override;
   void on_frame(const can::ReceivedFrame&, Clock::time_point, ProfileOutput&) override {}
+  std::optional<std::uint16_t> answer_source(
+      const can::j1939::J1939Message& m) const noexcept override;
   void on_j1939(const can::j1939::J1939Message& m, Clock::time_point now,
                 ProfileOutput& out) override;
   void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) override;

@@ -189,6 +189,22 @@ void Nmea2000Profile::run_claimer(const nm::ClaimEvent& e, Clock::time_point now
   }
 }
 
+// Requests (to us or to all) and commands addressed to us: each would be answered.
+std::optional<std::uint16_t> Nmea2000Profile::answer_source(
+    const can::ReceivedFrame& rf) const noexcept {
+  const canid_t c = rf.frame.can_id;
+  if ((c & CAN_ERR_FLAG) != 0 || (c & CAN_EFF_FLAG) == 0) return std::nullopt;
+  const auto id = n2k::parse_can_id(c & ~CAN_RTR_FLAG);
+  const std::optional<std::uint8_t> own = claimer_.address();
+  if (!id || !own) return std::nullopt;
+  const bool to_us = id->destination == *own;
+  if ((id->pgn == n2k::kPgnIsoRequest && (to_us || id->destination == n2k::kGlobalAddress)) ||
+      (id->pgn == n2k::kPgnProprietaryAddressed && to_us)) {
+    return id->source;
+  }
+  return std::nullopt;
+}
+
 void Nmea2000Profile::on_frame(const can::ReceivedFrame& rf, Clock::time_point now,
                                ProfileOutput& out) {
   const can_frame& f = rf.frame;

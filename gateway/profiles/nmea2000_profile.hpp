@@ -48,6 +48,7 @@ class Nmea2000Profile final : public NetworkProfile {
   std::vector<can_filter> receive_filters() const override;
   void start(Clock::time_point now, ProfileOutput& out) override;
   void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) override;
+  std::optional<std::uint16_t> answer_source(const can::ReceivedFrame& f) const noexcept override;
   void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) override;
   void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
   Clock::time_point next_wakeup() const noexcept override;

@@ -12,7 +12,8 @@ cgw_add_unit_test(gateway_calibration_store_test
 cgw_add_unit_test(gateway_calibration_session_test
   SOURCES calibration_session_test.cpp wire_mapping_test.cpp
   LIBS cgw::gateway_core)
-cgw_add_unit_test(gateway_logging_test SOURCES logging_test.cpp LIBS cgw::gateway_core)
+cgw_add_unit_test(gateway_logging_test SOURCES logging_test.cpp counter_summary_test.cpp
+  LIBS cgw::gateway_core)
 
 # The shipped systemd unit must pass systemd's own checker. Decided at configure time, loudly,
 # like the vcan tests: a machine without systemd-analyze does not register the test.

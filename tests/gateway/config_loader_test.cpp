@@ -225,6 +225,10 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "0x600",
       "--extended-ids",
       "false",
+      "--command-budget",
+      "25",
+      "--command-burst",
+      "5",
       "--heading-rate",
       "20",
       "--field-rate",
@@ -337,6 +341,8 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.can.node_id = 5;
   e.can.base_id = 0x600;
   e.can.extended_ids = false;
+  e.can.command_budget_per_s = 25.0;
+  e.can.command_budget_burst = 5;
   e.rates = {20.0, 5.0, 1.0, 4.0, 0.5, 0.5};
   e.output.heading_reference = can::HeadingReference::true_north;
   e.output.declination_deg = -12.25;
@@ -382,7 +388,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.j1939.calibration_stale_days = 30;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 62u);
+  EXPECT_EQ(config_keys().size(), 64u);
 }
 
 struct BadValue {

@@ -266,4 +266,16 @@ TEST_F(J1939ProfileTest, ATickWithoutAFreshSampleSendsNotAvailableNotARepeat) {
   EXPECT_FALSE(j::decode_slope_sensor_information(find(second, 61459)->payload())->pitch_deg);
 }
 
+// Issue 11, item 1: the budget in front of on_j1939 names who asked for an answer.
+TEST_F(J1939ProfileTest, ACommandFloodIsBudgetedBySenderAnswerSourceNamesIt) {
+  J1939Profile p = claimed();
+  EXPECT_EQ(p.answer_source(message(61184, 0x33, 128, {6, 7, 0xFF, 0xFF, 0, 0, 0, 0})), 0x33);
+  EXPECT_EQ(p.answer_source(message(61184, 0x34, 128, {6})), 0x34) << "malformed: answered too";
+  EXPECT_EQ(p.answer_source(message(59904, 0x35, 255, {0xE8, 0xFE, 0x00})), 0x35);
+  EXPECT_EQ(p.answer_source(message(59904, 0x36, 128, {0xE8, 0xFE, 0x00})), 0x36);
+  EXPECT_FALSE(p.answer_source(message(59904, 0x36, 129, {0xE8, 0xFE, 0x00})));
+  EXPECT_FALSE(p.answer_source(message(61184, 0x33, 129, {6, 7, 0xFF, 0xFF, 0, 0, 0, 0})));
+  EXPECT_FALSE(p.answer_source(claim(0x50, 1234)));
+}
+
 }  // namespace

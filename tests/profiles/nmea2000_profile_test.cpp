@@ -413,3 +413,21 @@ TEST_F(Nmea2000ProfileTest, TheDefaultUniqueNumberIsStableAndDependsOnTheIdentit
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 11, item 1: the budget in front of on_frame needs to know, cheaply, who asked for an
+// answer: requests to us or to all, and commands to us; never claims or other traffic.
+TEST_F(Nmea2000ProfileTest, ACommandFloodIsBudgetedBySenderAnswerSourceNamesIt) {
+  Nmea2000Profile p = claimed();
+  EXPECT_EQ(p.answer_source(frame(command(0x22, 35, 6, 1))), 0x22);
+  EXPECT_EQ(p.answer_source(frame(request(126996, 0x40, 35))), 0x40);
+  EXPECT_EQ(p.answer_source(frame(request(126996, 0x41, 0xFF))), 0x41);
+  EXPECT_FALSE(p.answer_source(frame(request(126996, 0x41, 36)))) << "to another node";
+  EXPECT_FALSE(p.answer_source(frame(command(0x22, 36, 6, 1)))) << "to another node";
+  EXPECT_FALSE(p.answer_source(frame(claim_from(0x50, 1234))));
+  Nmea2000Profile unclaimed(config_, context_, t0);
+  EXPECT_FALSE(unclaimed.answer_source(frame(command(0x22, 35, 6, 1)))) << "no address yet";
+}
+
+}  // namespace
