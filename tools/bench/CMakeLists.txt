@@ -10,3 +10,9 @@ find_package(benchmark REQUIRED)
 # compensation, attitude composition and the live coverage tracker.
 add_executable(calib_bench calib_bench.cpp)
 target_link_libraries(calib_bench PRIVATE cgw::calib benchmark::benchmark cgw::warnings)
+
+# compass_calibrate_bench: compass-calibrate's phases on 100k rows (CSV reader from memory and
+# from a file, default estimate(), JSON); tools/bench/compass-calibrate-100k.sh times the process.
+add_executable(compass_calibrate_bench compass_calibrate_bench.cpp)
+target_link_libraries(compass_calibrate_bench PRIVATE cgw::compass_calibrate_core
+                                              benchmark::benchmark cgw::warnings)
