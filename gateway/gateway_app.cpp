@@ -169,11 +169,13 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     const CarrierOutputs out = processor_.process(s);
     sensor_state_.on_sample(out.device_alarm);
     latest_ = out;
-    {
-      profiles::ProfileOutput po;
-      profile_->on_sample(out, out.sample_time, po);
-      perform(po);
-    }
+    // On-sample profiles send this sample's frames now; `now` is the sample's own time (one
+    // clock read per line, by the reader). The output buffers are reused: no allocation per
+    // line once they have grown.
+    sample_out_.clear();
+    profile_->on_sample(out, out.sample_time, sample_out_);
+    perform(sample_out_);
+    if (profile_->next_wakeup() < tx_armed_at_) arm_tx();  // a held sample, due earlier
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
       sensor_output_ = kind;
       run_session(SensorOutputChanged{kind});
@@ -391,9 +393,13 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     });
   }
 
+  // The one timer of the profile. A wakeup that moved later (on-sample liveness after each
+  // sample) is not re-armed: the timer fires at the old time, finds nothing due and re-arms,
+  // which costs a wakeup per period rather than a timer syscall per sample.
   void arm_tx() {
     if (stopped_) return;
-    tx_timer_.expires_at(profile_->next_wakeup());
+    tx_armed_at_ = profile_->next_wakeup();
+    tx_timer_.expires_at(tx_armed_at_);
     auto self = shared_from_this();
     tx_timer_.async_wait([self](boost::system::error_code ec) {
       if (ec || self->stopped_) return;
@@ -507,6 +513,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   std::filesystem::path address_file_;  // what a claiming profile keeps across restarts
   std::unique_ptr<profiles::NetworkProfile> profile_;
   profiles::CommandBudget budget_;
+  profiles::ProfileOutput sample_out_;  // reused for every sample
+  Clock::time_point tx_armed_at_ = Clock::time_point::max();
   CounterSummary summary_;
   std::optional<CarrierOutputs> latest_;
   boost::asio::steady_timer tx_timer_;

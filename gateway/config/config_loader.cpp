@@ -437,6 +437,27 @@ std::vector<KeySpec> make_specs() {
        &RateSettings::calibration_status_idle_hz);
   rate("gateway_health_hz", "--health-rate", "GatewayHealth rate, Hz",
        &RateSettings::gateway_health_hz);
+  {
+    KeySpec s{"rates.tx_mode",
+              "--tx-mode",
+              Kind::text,
+              name_choices<TxMode>(),
+              "When heading, attitude and field messages go out: on-sample (as soon as a sample "
+              "is processed, at most at their rate) or schedule (a fixed tick at their rate). "
+              "Unset: on-sample for the native and nmea2000 profiles, schedule for j1939",
+              {},
+              {}};
+    s.set = [](C& c, const Value& v) -> std::optional<std::string> {
+      const auto e = enum_from_name<TxMode>(std::get<std::string>(v));
+      if (!e) return "not one of " + name_choices<TxMode>();
+      c.rates.tx_mode = *e;
+      return std::nullopt;
+    };
+    s.show = [](const C& c) {
+      return c.rates.tx_mode ? in_quotes(name_of(*c.rates.tx_mode)) : std::string{};
+    };
+    k.push_back(std::move(s));
+  }
 
   // [nmea2000]
   k.push_back(integer_key<std::uint8_t>(

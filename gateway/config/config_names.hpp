@@ -39,6 +39,14 @@ struct EnumNames<ProfileKind> {
 };
 
 template <>
+struct EnumNames<TxMode> {
+  static constexpr std::array names{
+      std::pair{TxMode::on_sample, std::string_view{"on-sample"}},
+      std::pair{TxMode::schedule, std::string_view{"schedule"}},
+  };
+};
+
+template <>
 struct EnumNames<PitchRollOrder> {
   static constexpr std::array names{
       std::pair{PitchRollOrder::pitch_roll, std::string_view{"pitch-roll"}},

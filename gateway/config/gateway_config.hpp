@@ -98,8 +98,15 @@ constexpr double catalog_rate_hz(can::MessageKind kind, bool fast = false) noexc
   return 1000.0 / static_cast<double>(fast ? spec.fast_cycle_time_ms : spec.cycle_time_ms);
 }
 
+// When the data messages (heading, attitude, field) go out (docs/can-protocol.md "When data
+// messages are sent"): on_sample = as soon as a sample is processed, at most at the message's
+// rate, with a not-available frame at its nominal period when no sample came; schedule = on a
+// fixed tick at the message's rate (a sample waits up to one period).
+enum class TxMode : std::uint8_t { on_sample, schedule };
+
 // Transmission rates of the periodic messages. CalibrationResult and GatewayCommandAck are sent
-// on events, not periodically, so they have no rate.
+// on events, not periodically, so they have no rate. With tx_mode on_sample the data messages'
+// rates are maxima.
 struct RateSettings {
   double compass_heading_hz = catalog_rate_hz(can::MessageKind::compass_heading);
   double compass_field_hz = catalog_rate_hz(can::MessageKind::compass_field);
@@ -108,6 +115,8 @@ struct RateSettings {
   double calibration_status_active_hz = catalog_rate_hz(can::MessageKind::calibration_status, true);
   double calibration_status_idle_hz = catalog_rate_hz(can::MessageKind::calibration_status);
   double gateway_health_hz = catalog_rate_hz(can::MessageKind::gateway_health);
+  // Unset: the profile's default (tx_mode_of).
+  std::optional<TxMode> tx_mode;
 
   friend bool operator==(const RateSettings&, const RateSettings&) = default;
 };
@@ -203,5 +212,15 @@ struct GatewayConfig {
 
   friend bool operator==(const GatewayConfig&, const GatewayConfig&) = default;
 };
+
+// The data messages' transmit mode: as configured, else the profile's default. Native and NMEA
+// 2000 send on sample (latency is what a heading consumer cares about; a display fed at a fixed
+// tick shows not-available whenever the compass's clock and ours drift apart); J1939 keeps the
+// fixed repetition rate its PGN definitions give (65256, 61459: 100 ms), which J1939 receivers
+// time out against.
+constexpr TxMode tx_mode_of(const GatewayConfig& c) noexcept {
+  if (c.rates.tx_mode) return *c.rates.tx_mode;
+  return c.can.profile == ProfileKind::j1939 ? TxMode::schedule : TxMode::on_sample;
+}
 
 }  // namespace cgw::gateway

@@ -83,6 +83,15 @@ struct ProfileOutput {
   std::vector<std::string> log_info;                     // state changes worth one log line each
 
   void send(const can_frame& f, can::TxClass cls) { frames.push_back({f, cls}); }
+  // Empty again, keeping the capacity (the per-sample path reuses one ProfileOutput).
+  void clear() noexcept {
+    frames.clear();
+    j1939_claims.clear();
+    j1939_messages.clear();
+    session_events.clear();
+    persist_address.reset();
+    log_info.clear();
+  }
 };
 
 class NetworkProfile {

@@ -25,6 +25,7 @@ namespace cgw::gateway::profiles {
 
 namespace n2k = can::n2k;
 namespace nm = can::netmgmt;
+using namespace std::chrono_literals;
 
 namespace {
 
@@ -129,14 +130,19 @@ Nmea2000Profile::Nmea2000Profile(const GatewayConfig& config, const ProfileConte
           .preferred_address = context.kept_address.value_or(config.nmea2000.preferred_address),
           .candidates = nm::kNmea2000Candidates,
           .accept_commanded_address = false}),
-      tx_({{n2k::kPgnVesselHeading, period_of(config.nmea2000.heading_hz), true},
-           {n2k::kPgnRateOfTurn, period_of(config.nmea2000.rate_of_turn_hz), true},
-           {n2k::kPgnAttitude, period_of(config.nmea2000.attitude_hz), true},
-           {n2k::kPgnMagneticVariation, period_of(config.nmea2000.variation_hz), true},
-           {kPgnCompassField, period_of(config.nmea2000.field_hz), true},
-           {kPgnCompassFieldRaw, period_of(config.nmea2000.field_hz), config.output.raw_field},
+      tx_({{n2k::kPgnMagneticVariation, period_of(config.nmea2000.variation_hz), true},
            {n2k::kPgnHeartbeat, period_of(config.nmea2000.heartbeat_hz), true}},
           start),
+      // The PGNs computed from each sample; nominal periods are NMEA 2000's (127250, 127251:
+      // 100 ms; 127257: 1 s) and the native cycle time for the field.
+      data_(tx_mode_of(config),
+            {{n2k::kPgnVesselHeading, period_of(config.nmea2000.heading_hz), 100ms},
+             {n2k::kPgnRateOfTurn, period_of(config.nmea2000.rate_of_turn_hz), 100ms},
+             {n2k::kPgnAttitude, period_of(config.nmea2000.attitude_hz), 1000ms},
+             {kPgnCompassField, period_of(config.nmea2000.field_hz), 100ms},
+             {kPgnCompassFieldRaw, period_of(config.nmea2000.field_hz), 100ms,
+              config.output.raw_field}},
+            start),
       rate_of_turn_(config.nmea2000.rate_of_turn_window) {}
 
 std::vector<can_filter> Nmea2000Profile::receive_filters() const {
@@ -292,7 +298,8 @@ const CarrierOutputs* Nmea2000Profile::take_fresh(std::uint32_t pgn,
   return &o;
 }
 
-void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point, ProfileOutput&) {
+void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point now,
+                                ProfileOutput& out) {
   sid_ = sid_sample_ ? static_cast<std::uint8_t>(sid_ >= 252 ? 0 : sid_ + 1) : std::uint8_t{0};
   sid_sample_ = o.sample_time;
   if (o.heading_deg) {
@@ -300,13 +307,24 @@ void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point, Prof
     rate_reference_ = o.reference;
     rate_of_turn_.add(*o.heading_deg, o.sample_time);
   }
+  if (data_.mode() != TxMode::on_sample || !claimer_.may_send_data()) return;
+  // A sample was just processed: the sensor is live, whatever the last tick's snapshot said.
+  sample_ = o;
+  GatewaySnapshot g = last_snapshot_ ? *last_snapshot_ : GatewaySnapshot{};
+  g.latest = &sample_;
+  g.sensor_state = o.device_alarm ? can::SensorState::device_alarm : can::SensorState::ok;
+  data_.on_sample(now, [&](std::uint32_t pgn) { send_pgn(pgn, g, nm::kGlobalAddress, now, out); });
 }
 
 void Nmea2000Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
   last_snapshot_ = g;
   run_claimer(nm::Tick{}, now, out);
   const auto due = tx_.due(now);
-  if (!claimer_.may_send_data()) return;  // the schedule runs on; nothing leaves unclaimed
+  const bool may_send = claimer_.may_send_data();  // the schedule runs on; nothing leaves unclaimed
+  data_.on_tick(now, [&](std::uint32_t pgn) {
+    if (may_send) send_pgn(pgn, g, nm::kGlobalAddress, now, out);
+  });
+  if (!may_send) return;
   for (std::uint32_t pgn : due)
     send_pgn(pgn, g, nm::kGlobalAddress, now, out);
 }
@@ -438,7 +456,7 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
 }
 
 Clock::time_point Nmea2000Profile::next_wakeup() const noexcept {
-  const Clock::time_point t = tx_.next_deadline();
+  const Clock::time_point t = std::min(tx_.next_deadline(), data_.next_wakeup());
   const auto c = claimer_.next_wakeup();
   return c && *c < t ? *c : t;
 }

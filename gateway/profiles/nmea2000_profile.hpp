@@ -28,6 +28,7 @@
 #include "can/nmea2000/fast_packet.hpp"
 #include "can/nmea2000/n2k_codec.hpp"
 #include "gateway/config/gateway_config.hpp"
+#include "gateway/pipeline/data_tx.hpp"
 #include "gateway/pipeline/rate_of_turn.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
 #include "gateway/profiles/make_profile.hpp"
@@ -82,7 +83,9 @@ class Nmea2000Profile final : public NetworkProfile {
   std::string software_version_;
   std::string serial_code_;
   can::netmgmt::AddressClaimer claimer_;
-  BasicTxSchedule<std::uint32_t> tx_;
+  BasicTxSchedule<std::uint32_t> tx_;  // variation, heartbeat; the data PGNs are data_'s
+  BasicDataTx<std::uint32_t> data_;
+  std::optional<CarrierOutputs> sample_;  // the sample being sent on arrival
   can::n2k::FastPacketEncoder fast_packets_;
   RateOfTurn rate_of_turn_;
   std::optional<can::HeadingReference> rate_reference_;

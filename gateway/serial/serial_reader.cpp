@@ -111,8 +111,9 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
 
   // ---- the state machine loop -----------------------------------------------------------
 
-  void feed(LinkEvent event) {
-    apply(machine.handle(event, clock()));
+  void feed(LinkEvent event) { feed(event, clock()); }
+  void feed(LinkEvent event, Clock::time_point now) {
+    apply(machine.handle(event, now));
     rearm();
   }
 
@@ -220,10 +221,13 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
       return;
     }
     counters.bytes_received.fetch_add(n, std::memory_order_relaxed);
+    // One clock read per read(): every line it delivered arrived then (issue 12: two reads per
+    // line were half the gateway's syscalls where a clock read is one, e.g. under UML).
+    const Clock::time_point now = clock();
     framer.feed(
         std::span<const char>(rx.data(), n),
-        [this, g](std::string_view line) {
-          if (g == generation && !stopped) handle_line(line);
+        [this, g, now](std::string_view line) {
+          if (g == generation && !stopped) handle_line(line, now);
         },
         [this, g] {
           if (g != generation || stopped) return;
@@ -233,8 +237,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
     if (g == generation && !stopped) start_read();
   }
 
-  void handle_line(std::string_view line) {
-    const ParseResult result = parse_line(config.parser, line, clock());
+  void handle_line(std::string_view line, Clock::time_point now) {
+    const ParseResult result = parse_line(config.parser, line, now);
     if (const auto* s = std::get_if<CompassSample>(&result)) {
       const HeadingSourceLock::Verdict v = heading_lock.admit(*s);
       if (v.event && cb.on_heading_source && !stopped) cb.on_heading_source(*v.event);
@@ -243,7 +247,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
         return;
       }
       AtomicCounters::bump(counters.lines_accepted);
-      if (has_measurement(*s)) feed(LinkEvent::valid_sample);
+      if (has_measurement(*s)) feed(LinkEvent::valid_sample, now);
       if (cb.on_sample && !stopped) cb.on_sample(*s);  // on_state may have stopped us
     } else if (const auto* r = std::get_if<Rejection>(&result)) {
       reject(r->reason, line);
@@ -356,7 +360,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   // Kept across reconnects: the instruments on a multiplexed line stay the same.
   HeadingSourceLock heading_lock;
   std::unique_ptr<DevicePathWatch> watch;
-  std::array<char, 512> rx{};
+  // Sized for bursts: a flooded line or a driver's buffered backlog is taken in few reads.
+  std::array<char, 4096> rx{};
   std::deque<PendingWrite> writes;
   bool writing = false;
   std::uint64_t generation = 0;  // bumped at every open and close: stale completions ignore

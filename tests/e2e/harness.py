@@ -55,11 +55,11 @@ class Sim:
 
 
 class Gateway:
-    def __init__(self, workdir, serial_link, args, name="gateway"):
+    def __init__(self, workdir, serial_link, args, name="gateway", log_level="debug"):
         self.logpath = os.path.join(workdir, f"{name}.log")
         self.log = open(self.logpath, "w")
         cmd = [os.path.join(BIN, "compass-gateway"), "--serial", serial_link, "--can", "vcan0",
-               "--log-level", "debug"] + args
+               "--log-level", log_level] + args
         self.proc = subprocess.Popen(cmd, stdout=self.log, stderr=subprocess.STDOUT)
 
     def stop(self, sig=signal.SIGTERM):
@@ -96,9 +96,9 @@ class Env:
         self.sims.append(s)
         return s
 
-    def gateway(self, serial_link, args=(), name="gateway"):
+    def gateway(self, serial_link, args=(), name="gateway", log_level="debug"):
         g = Gateway(self.dir, serial_link,
-                    ["--calibration-file", self.calibration_file] + list(args), name)
+                    ["--calibration-file", self.calibration_file] + list(args), name, log_level)
         self.gateways.append(g)
         return g
 

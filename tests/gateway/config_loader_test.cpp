@@ -229,6 +229,8 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "25",
       "--command-burst",
       "5",
+      "--tx-mode",
+      "schedule",
       "--heading-rate",
       "20",
       "--field-rate",
@@ -343,7 +345,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.can.extended_ids = false;
   e.can.command_budget_per_s = 25.0;
   e.can.command_budget_burst = 5;
-  e.rates = {20.0, 5.0, 1.0, 4.0, 0.5, 0.5};
+  e.rates = {20.0, 5.0, 1.0, 4.0, 0.5, 0.5, TxMode::schedule};
   e.output.heading_reference = can::HeadingReference::true_north;
   e.output.declination_deg = -12.25;
   e.output.compensation = CompensationMethod::small_angle;
@@ -388,7 +390,21 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.j1939.calibration_stale_days = 30;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 64u);
+  EXPECT_EQ(config_keys().size(), 65u);
+}
+
+// Issue 12: send on sample is the default where latency matters; J1939 keeps its fixed rate.
+TEST(ConfigLoader, TxModeDefaultsPerProfileAndCanBeSet) {
+  GatewayConfig c;
+  EXPECT_EQ(tx_mode_of(c), TxMode::on_sample);
+  c.can.profile = ProfileKind::nmea2000;
+  EXPECT_EQ(tx_mode_of(c), TxMode::on_sample);
+  c.can.profile = ProfileKind::j1939;
+  EXPECT_EQ(tx_mode_of(c), TxMode::schedule);
+  c.rates.tx_mode = TxMode::on_sample;
+  EXPECT_EQ(tx_mode_of(c), TxMode::on_sample);
+  EXPECT_EQ(expect_config(run({"--tx-mode", "on-sample", "--profile", "j1939"})).rates.tx_mode,
+            TxMode::on_sample);
 }
 
 struct BadValue {
