@@ -8,6 +8,8 @@ cgw_add_unit_test(calib_accel_check_test SOURCES accel_check_test.cpp LIBS cgw::
 cgw_add_unit_test(calib_coverage_tracker_test SOURCES coverage_tracker_test.cpp LIBS cgw::calib)
 cgw_add_unit_test(calib_csv_reader_test SOURCES csv_reader_test.cpp
                   LIBS cgw::compass_calibrate_core)
+cgw_add_unit_test(calib_csv_reader_equivalence_test SOURCES csv_reader_equivalence_test.cpp
+                  LIBS cgw::compass_calibrate_core)
 cgw_add_script_test(calib_compass_calibrate_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compass_calibrate_cli_test.py
           $<TARGET_FILE:compass-calibrate> ${PROJECT_SOURCE_DIR}/tests/data/calib

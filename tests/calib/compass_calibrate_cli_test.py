@@ -165,6 +165,56 @@ class MalformedInput(unittest.TestCase):
         self.assertIn("2 rows", err)
 
 
+class ExactMessages(unittest.TestCase):
+    """The whole of stderr, byte for byte: the messages did not change when the reader was made
+    fast (issue 12); these are the texts the earlier reader printed."""
+
+    def check(self, args, expected, stdin=None, rc=2):
+        got_rc, out, err = run(*args, stdin=stdin)
+        self.assertEqual(got_rc, rc, err)
+        if rc == 2:
+            self.assertEqual(out, "")
+        self.assertEqual(err, expected)
+
+    def test_malformed_files(self):
+        for name, message in (
+                ("bad_field_count.csv", "line 4, column 3: expected 3 fields (as in the header), found 2"),
+                ("not_a_number.csv", "line 4, column 3: 'mz' value '4x5.0' is not a number"),
+                ("non_finite_value.csv", "line 3, column 1: 'mx' value 'inf' is not finite"),
+                ("missing_column.csv", "line 1: header lacks the required column 'mz' (need mx, my, mz)"),
+                ("with_invalid_rows.csv", "line 20, column 3: expected 3 fields (as in the header), found 2")):
+            path = data(name)
+            self.check([path], "compass-calibrate: %s: %s\n" % (path, message))
+
+    def test_skipped_rows_listed_with_verbose(self):
+        path = data("with_invalid_rows.csv")
+        _, _, err = run("--skip-invalid", "-v", path)
+        self.assertEqual(err.splitlines()[:3], [
+            "compass-calibrate: %s: skipped line 20, column 3: expected 3 fields (as in the header), found 2" % path,
+            "compass-calibrate: %s: skipped line 41, column 2: 'my' value 'abc' is not a number" % path,
+            "compass-calibrate: %s: skipped line 62, column 3: 'mz' value 'nan' is not finite" % path])
+
+    def test_stdin_crlf_and_no_header(self):
+        self.check(["-"], "compass-calibrate: <stdin>: line 2, column 3: 'mz' value 'x' is not a number\n",
+                   stdin="mx,my,mz\r\n1,2,x\r\n")
+        self.check(["-"], "compass-calibrate: <stdin>: no header row (expected a line naming the "
+                          "columns, e.g. 'mx,my,mz')\n", stdin="# nothing\n\n")
+        self.check(["-"], "compass-calibrate: <stdin>: line 3, column 4: expected 3 fields (as in the "
+                          "header), found 4\n", stdin="mx,my,mz\n1,2,3\n1,2,3,\n")
+
+    def test_a_large_file_fails_on_its_bad_line(self):
+        # Past the reader's first 1 MiB block, from a file and from a pipe.
+        rows = "".join("%.4f,%.4f,%.4f\n" % (20 + i * 1e-4, -3 - i * 1e-4, 45.0) for i in range(60000))
+        text = "mx,my,mz\n" + rows + "1,2,3x\n" + rows
+        message = ": line 60002, column 3: 'mz' value '3x' is not a number\n"
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "big.csv")
+            with open(path, "w") as f:
+                f.write(text)
+            self.check([path], "compass-calibrate: " + path + message)
+        self.check(["-"], "compass-calibrate: <stdin>" + message, stdin=text)
+
+
 class Plot(unittest.TestCase):
     def test_plot_is_well_formed_svg_with_the_panels(self):
         with tempfile.TemporaryDirectory() as d:
