@@ -211,5 +211,20 @@ TEST(CsvReader, StreamAndTextGiveTheSameSamples) {
   }
 }
 
+// The sample vector is sized once from the input (issue 12): no regrowth, little to spare.
+TEST(CsvReader, SamplesAreReservedFromTheInputSize) {
+  std::string text = "# a log\nmx,my,mz\n";
+  for (int i = 0; i < 100000; ++i)
+    text += "20.1234,-3.5678,45.0123\n";
+  const auto r = read_calibration_csv(text, false);
+  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.data.samples.size(), 100000u);
+  EXPECT_LE(r.data.samples.capacity(), 100000u * 9 / 8 + 64);  // doubling would give 131072
+  std::istringstream in(text);
+  const auto s = read_calibration_csv(in, false);
+  ASSERT_TRUE(s.ok);
+  EXPECT_LE(s.data.samples.capacity(), 100000u * 9 / 8 + 64);
+}
+
 }  // namespace
 }  // namespace cgw::calib::cli
