@@ -1,7 +1,8 @@
 # cgw_can: SocketCAN on Boost.Asio and the gateway's CAN frame codecs. Depends on Boost.Asio only
 # (plus the kernel's CAN headers); the calibration math never sees a socket.
 #   message catalog -> generic codec -> typed messages; catalog -> DBC text
-#   transport: pure policy (tx queue, bus state, transport core) + thin Asio layer
+#   transport: pure policy (tx queue, bus state, transport core, netlink link report) + thin
+#   Asio layer
 add_library(cgw_can STATIC
   bus_state_tracker.cpp
   candump_format.cpp
@@ -9,6 +10,7 @@ add_library(cgw_can STATIC
   error_frame.cpp
   id_scheme.cpp
   messages.cpp
+  netlink_link_report.cpp
   number_text.cpp
   raw_protocol.cpp
   signal_codec.cpp

@@ -1,6 +1,7 @@
 # Tests of can/: the catalog, the codecs and the golden frames, the DBC drift check, candump
-# parsing, error frames and the transport policy (host); the real SocketCAN transport and the
-# third-party (canmatrix) check of our frames (vcan, under tools/vcan-run).
+# parsing, error frames, the rtnetlink link-report decoder and the transport policy (host); the
+# real SocketCAN transport and the third-party (canmatrix) check of our frames (vcan, under
+# tools/vcan-run).
 cgw_add_unit_test(can_unit_tests
   SOURCES
     candump_format_test.cpp
@@ -10,6 +11,7 @@ cgw_add_unit_test(can_unit_tests
     golden_frames_test.cpp
     id_scheme_test.cpp
     messages_test.cpp
+    netlink_link_report_test.cpp
     signal_codec_test.cpp
     transport_core_test.cpp
     tx_queue_test.cpp
