@@ -2,13 +2,14 @@
 # (plus the kernel's CAN headers); the calibration math never sees a socket.
 #   message catalog -> generic codec -> typed messages; catalog -> DBC text
 #   transport: pure policy (tx queue, bus state, transport core, netlink link report) + thin
-#   Asio layer
+#   Asio layer (CAN_RAW socket, NETLINK_ROUTE query)
 add_library(cgw_can STATIC
   bus_state_tracker.cpp
   candump_format.cpp
   dbc_writer.cpp
   error_frame.cpp
   id_scheme.cpp
+  link_query.cpp
   messages.cpp
   netlink_link_report.cpp
   number_text.cpp

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <system_error>
 #include <time.h>
 
@@ -12,6 +13,7 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 
+#include "can/link_query.hpp"
 #include "can/raw_protocol.hpp"
 
 namespace cgw::can {
@@ -23,6 +25,10 @@ std::error_code last_errno() noexcept {
 std::error_code to_std(const boost::system::error_code& ec) noexcept {
   return {ec.value(), std::generic_category()};
 }
+
+// How long start() waits for the interface's first report (the kernel answers inside the send;
+// this only bounds a pathological case).
+constexpr std::chrono::milliseconds kFirstReportWait{200};
 
 // Control messages of one recvmsg, walked by hand: the CMSG_* macros are C casts (-Werror).
 template <class F>
@@ -54,7 +60,9 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
         on_bus_state_(std::move(on_bus_state)),
         socket_(ex),
         timer_(ex),
+        query_timer_(ex),
         drain_timer_(ex),
+        link_query_(ex),
         core_(config_.tx_capacity, config_.timings) {}
 
   void start() {
@@ -64,17 +72,40 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
       throw std::system_error(ec, "CAN interface '" + config_.interface + "'");
     }
     stopped_ = false;
-    last_state_ = core_.bus_state();
+    // on_bus_state reports changes from Active, the state everyone assumes before start().
+    last_state_ = BusState::active;
+    ++link_query_generation_;
+    // Without a netlink socket (refused by a sandbox, say) the queries fail and are counted;
+    // the bus state is then the link's alone. Not a reason to refuse to start.
+    (void)link_query_.open();
+    // The interface's first report, synchronously: the gateway logs at start where its bus
+    // state comes from.
+    const auto now = TransportClock::now();
+    core_.query_interface_soon(now);
+    core_.service(*this, now);
+    if (core_.interface_query_in_flight() && link_query_.wait_readable(kFirstReportWait)) {
+      read_link_replies(TransportClock::now());
+    }
     arm_receive();
+    arm_link_query_wait();
+    // Timers and the first bus-state report from the executor, not from inside start().
+    boost::asio::post(socket_.get_executor(), [self = shared_from_this(), gen = generation_] {
+      if (!self->stopped_ && gen == self->generation_) self->service();
+    });
   }
 
   void stop() noexcept {
     stopped_ = true;
     ++generation_;
+    ++link_query_generation_;
     boost::system::error_code ignored;
     timer_.cancel();
+    query_timer_.cancel();
+    timer_armed_ = false;
+    query_timer_armed_ = false;
     drain_timer_.cancel();
     socket_.close(ignored);
+    link_query_.close();
   }
 
   void drain(std::chrono::milliseconds limit, std::function<void(std::size_t)> done) {
@@ -106,6 +137,10 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     std::strncpy(ifr.ifr_name, config_.interface.c_str(), IFNAMSIZ - 1);
     if (::ioctl(socket_.native_handle(), SIOCGIFFLAGS, &ifr) != 0) return LinkState::gone;
     return (ifr.ifr_flags & IFF_UP) != 0 ? LinkState::up : LinkState::down;
+  }
+
+  std::error_code request_interface_report() noexcept override {
+    return link_query_.send_request(bound_index_);
   }
 
   std::error_code reopen() noexcept override {
@@ -173,7 +208,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
         continue;
       }
       if ((rf.frame.can_id & CAN_ERR_FLAG) != 0) {
-        core_.on_error_frame(rf.frame);
+        core_.on_error_frame(rf.frame, TransportClock::now());
         continue;
       }
       core_.on_frame_received();
@@ -219,6 +254,38 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     return {};
   }
 
+  void arm_link_query_wait() {
+    if (!link_query_.is_open()) return;
+    link_query_.async_wait(
+        [self = shared_from_this(), gen = link_query_generation_](boost::system::error_code ec) {
+          if (self->stopped_ || gen != self->link_query_generation_ || ec) return;
+          self->read_link_replies(TransportClock::now());
+          self->arm_link_query_wait();
+          self->service();
+        });
+  }
+
+  void read_link_replies(TransportClock::time_point now) {
+    // Only answers to our own requests arrive here (no multicast groups): a few at most.
+    for (int i = 0; i < 8; ++i) {
+      const std::optional<LinkReply> r = link_query_.receive();
+      if (!r) return;
+      switch (r->kind) {
+        case LinkReplyKind::report:
+          core_.on_interface_report(r->report, now);
+          break;
+        case LinkReplyKind::error:
+          core_.on_interface_query_failed({r->error, std::generic_category()}, now);
+          break;
+        case LinkReplyKind::malformed:
+          core_.on_interface_query_failed(std::make_error_code(std::errc::bad_message), now);
+          break;
+        case LinkReplyKind::unrelated:
+          break;
+      }
+    }
+  }
+
   // Let the core act, then arrange the wakeup it asks for and report a changed bus state.
   void service() {
     if (stopped_) return;
@@ -233,6 +300,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
         arm_writable();
         break;
     }
+    if (const auto at = core_.next_interface_query_at()) arm_query_timer(*at);
     const BusState s = core_.bus_state();
     if (s != last_state_) {
       last_state_ = s;
@@ -248,6 +316,18 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     timer_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
       if (ec == boost::asio::error::operation_aborted || self->stopped_) return;
       self->timer_armed_ = false;
+      self->service();
+    });
+  }
+
+  void arm_query_timer(TransportClock::time_point at) {
+    if (query_timer_armed_ && query_timer_at_ == at) return;
+    query_timer_armed_ = true;
+    query_timer_at_ = at;
+    query_timer_.expires_at(at);
+    query_timer_.async_wait([self = shared_from_this()](boost::system::error_code ec) {
+      if (ec == boost::asio::error::operation_aborted || self->stopped_) return;
+      self->query_timer_armed_ = false;
       self->service();
     });
   }
@@ -288,9 +368,12 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   BusStateHandler on_bus_state_;
   RawProtocol::socket socket_;
   boost::asio::steady_timer timer_;
+  boost::asio::steady_timer query_timer_;
   boost::asio::steady_timer drain_timer_;
   std::chrono::steady_clock::time_point drain_deadline_{};
   std::function<void(std::size_t)> drain_done_;
+  LinkQuery link_query_;
+  std::uint64_t link_query_generation_ = 0;
   TransportCore core_;
   int bound_index_ = 0;
   std::uint64_t generation_ = 0;
@@ -298,6 +381,8 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   bool waiting_write_ = false;
   bool timer_armed_ = false;
   TransportClock::time_point timer_at_{};
+  bool query_timer_armed_ = false;
+  TransportClock::time_point query_timer_at_{};
   BusState last_state_ = BusState::active;
 };
 
@@ -325,6 +410,12 @@ PushResult SocketCanTransport::send(const can_frame& f, TxClass cls) noexcept {
 }
 BusState SocketCanTransport::bus_state() const noexcept {
   return impl_->core().bus_state();
+}
+BusStateSource SocketCanTransport::bus_state_source() const noexcept {
+  return impl_->core().bus_state_source();
+}
+std::optional<InterfaceReport> SocketCanTransport::interface_report() const noexcept {
+  return impl_->core().interface_report();
 }
 LinkState SocketCanTransport::link() const noexcept {
   return impl_->core().link();

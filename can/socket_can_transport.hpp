@@ -1,8 +1,9 @@
 // The gateway's CAN transport: one CAN_RAW socket (classic CAN; CAN FD is out of scope, see
 // docs/can-protocol.md) on a Boost.Asio executor. Receives the frames passing the kernel filters
-// with their kernel timestamps, watches error frames and the link, and sends through the bounded
-// queue with the retry/down/reopen policy of can/transport_core.hpp; the Asio handlers here only
-// perform the I/O that policy asks for.
+// with their kernel timestamps, counts error frames, watches the link, asks the interface for its
+// controller state over rtnetlink (can/link_query.hpp), and sends through the bounded queue with
+// the retry/down/reopen policy of can/transport_core.hpp; the Asio handlers here only perform the
+// I/O that policy asks for.
 //
 // Threading: every member function must be called on the executor's thread (or with the
 // executor's strand held); handlers run there too. Destroying the transport cancels everything;
@@ -13,6 +14,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,9 +51,12 @@ class SocketCanTransport {
   SocketCanTransport(const SocketCanTransport&) = delete;
   SocketCanTransport& operator=(const SocketCanTransport&) = delete;
 
-  // Opens and binds the socket and starts receiving. Throws std::system_error (with the errno
-  // text) when that fails: no CAN support in the kernel, no such interface, a bad option — all
-  // start-up misconfiguration. Later failures are states and counters, never exceptions.
+  // Opens and binds the socket, asks the interface for its first report (so bus_state_source()
+  // is known when start() returns) and starts receiving. Throws std::system_error (with the
+  // errno text) when the CAN socket cannot be set up: no CAN support in the kernel, no such
+  // interface, a bad option — all start-up misconfiguration. Later failures, and a failed
+  // interface query, are states and counters, never exceptions. on_bus_state is called, from
+  // the executor, for every change from Active (the state before start()).
   void start();
   void stop() noexcept;
 
@@ -65,6 +70,12 @@ class SocketCanTransport {
   PushResult send(const can_frame& f, TxClass cls) noexcept;
 
   BusState bus_state() const noexcept;
+  // interface: BusState is the controller's own state (IFLA_CAN_STATE), error frames only make
+  // the transport ask again; link only: the interface reports no controller state (vcan,
+  // vxcan) or did not answer, BusState is Active or Down, error frames are only counted.
+  BusStateSource bus_state_source() const noexcept;
+  // The interface's last report (kind, up, controller state, error counters) while believed.
+  std::optional<InterfaceReport> interface_report() const noexcept;
   LinkState link() const noexcept;
   TransportCounters counters() const noexcept;
   std::size_t queued() const noexcept;

@@ -60,6 +60,13 @@ void TransportCore::enter_gone(TransportClock::time_point now) noexcept {
 }
 
 Wakeup TransportCore::service(CanPort& port, TransportClock::time_point now) noexcept {
+  const Wakeup w = service_link_and_queue(port, now);
+  service_interface_query(port, now);
+  return w;
+}
+
+Wakeup TransportCore::service_link_and_queue(CanPort& port,
+                                             TransportClock::time_point now) noexcept {
   bool came_up = false;
   if (tracker_.link() == LinkState::gone) {
     if (now < next_reopen_) return {Wakeup::Kind::at_time, next_reopen_};
@@ -89,6 +96,9 @@ Wakeup TransportCore::service(CanPort& port, TransportClock::time_point now) noe
     }
     tracker_.on_link(LinkState::up);
     came_up = true;
+    // A controller that is up again (or another interface under the same name) may be in any
+    // state: ask now rather than at the next poll.
+    schedule_query(now);
   }
   if (waiting_writable_) return {Wakeup::Kind::when_writable, {}};
   if (retry_at_ && now < *retry_at_) return {Wakeup::Kind::at_time, *retry_at_};
@@ -104,7 +114,6 @@ Wakeup TransportCore::pump(CanPort& port, TransportClock::time_point now,
     const std::error_code ec = port.write(e.frame);
     if (!ec) {
       ++counters_.sent;
-      tracker_.on_frame_transferred();
       enobufs_delay_ = timings_.enobufs_retry_initial;
       queue_.pop_front();
       continue;
@@ -143,14 +152,79 @@ Wakeup TransportCore::pump(CanPort& port, TransportClock::time_point now,
 
 void TransportCore::on_frame_received() noexcept {
   ++counters_.frames_received;
-  tracker_.on_frame_transferred();
 }
 
-void TransportCore::on_error_frame(const can_frame& f) noexcept {
-  if (const auto info = classify_error_frame(f)) {
-    ++counters_.error_frames;
-    tracker_.on_error_frame(*info);
+void TransportCore::on_error_frame(const can_frame& f, TransportClock::time_point now) noexcept {
+  const auto info = classify_error_frame(f);
+  if (!info) return;
+  ++counters_.error_frames;
+  if (info->state == ControllerState::unchanged) return;
+  ++counters_.error_frames_with_state;
+  // Only an interface that reports a state can tell whether the frame was true; for one that
+  // does not (vcan), asking again would only let any sender of error frames drive our queries.
+  if (tracker_.source() != BusStateSource::interface) return;
+  const TransportClock::time_point at =
+      last_query_sent_ ? std::max(now, *last_query_sent_ + timings_.state_requery_min_gap) : now;
+  if (!query_due_ || at < *query_due_) {
+    query_due_ = at;
+    ++counters_.interface_requeries_on_hint;
   }
+}
+
+void TransportCore::schedule_query(TransportClock::time_point at) noexcept {
+  if (!query_due_ || at < *query_due_) query_due_ = at;
+}
+
+void TransportCore::query_interface_soon(TransportClock::time_point now) noexcept {
+  schedule_query(now);
+}
+
+void TransportCore::service_interface_query(CanPort& port,
+                                            TransportClock::time_point now) noexcept {
+  if (query_deadline_ && now >= *query_deadline_) {
+    on_interface_query_failed(std::make_error_code(std::errc::timed_out), now);
+  }
+  // Down or gone, the link decides the state; coming up schedules a query.
+  if (tracker_.link() != LinkState::up || query_deadline_) return;
+  if (!query_due_ || now < *query_due_) return;
+  query_due_.reset();
+  last_query_sent_ = now;
+  ++counters_.interface_queries;
+  if (const std::error_code ec = port.request_interface_report()) {
+    on_interface_query_failed(ec, now);
+    return;
+  }
+  query_deadline_ = now + timings_.state_query_timeout;
+}
+
+void TransportCore::on_interface_report(const InterfaceReport& r,
+                                        TransportClock::time_point now) noexcept {
+  query_deadline_.reset();
+  ++counters_.interface_reports;
+  query_failures_in_a_row_ = 0;
+  report_ = r;
+  tracker_.on_interface_state(r.can_state);
+  // A hint that came while this query was in flight keeps its earlier time.
+  schedule_query(now + timings_.state_poll_interval);
+}
+
+void TransportCore::on_interface_query_failed(std::error_code,
+                                              TransportClock::time_point now) noexcept {
+  query_deadline_.reset();
+  ++counters_.interface_query_failures;
+  // One lost answer is no news: the last state stands. Several in a row and it is no longer
+  // known.
+  if (++query_failures_in_a_row_ >= kQueryFailuresBeforeLinkOnly) {
+    tracker_.on_interface_state(std::nullopt);
+    report_.reset();
+  }
+  schedule_query(now + timings_.state_poll_interval);
+}
+
+std::optional<TransportClock::time_point> TransportCore::next_interface_query_at() const noexcept {
+  if (query_deadline_) return query_deadline_;
+  if (tracker_.link() != LinkState::up) return std::nullopt;
+  return query_due_;
 }
 
 void TransportCore::on_receive_error(std::error_code ec, TransportClock::time_point now) noexcept {

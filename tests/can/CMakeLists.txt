@@ -17,13 +17,28 @@ cgw_add_unit_test(can_unit_tests
     tx_queue_test.cpp
   LIBS cgw::can)
 
-# Real sockets on vcan0: filters, timestamps, error frames, ENOBUFS (sch_plug qdisc), interface
-# down/up and delete/recreate while a sender runs.
+# Real sockets on vcan0: filters, timestamps, error frames from anyone, the rtnetlink query,
+# ENOBUFS (sch_plug qdisc), interface down/up and delete/recreate while a sender runs.
 cgw_add_vcan_test(can_transport_vcan_test
   SOURCES socket_can_transport_vcan_test.cpp
   LIBS cgw::can
   LABELS can
   TIMEOUT 240)
+
+# A real CAN controller driver's state (slcan on a pty, a can-dev driver) as the bus state, and
+# error frames injected beside it. Always under UML, even where the host kernel has vcan: slcan
+# registers its interface in the initial network namespace, which a direct-mode run (unshare -n)
+# cannot see. So not in an ASan tree either (ASan cannot run under UML, cmake/CgwTesting.cmake).
+if(NOT CGW_SANITIZERS MATCHES "address")
+  cgw_add_vcan_test(can_interface_state_vcan_test
+    SOURCES interface_state_vcan_test.cpp
+    LIBS cgw::can util
+    LABELS can
+    TIMEOUT 180)
+  if(TEST can_interface_state_vcan_test)
+    set_property(TEST can_interface_state_vcan_test APPEND PROPERTY ENVIRONMENT CGW_VCAN_MODE=uml)
+  endif()
+endif()
 
 # Emits every native message (min, max, typical, not available) on vcan0 and writes what it gave
 # the encoder as JSON; the script test below compares canmatrix's decoding with it.

@@ -1,4 +1,5 @@
-// Error-frame classification (<linux/can/error.h>) and the bus state it leads to.
+// Error-frame classification (<linux/can/error.h>), and the bus state tracker, which takes the
+// controller state from the interface's report and never from error frames.
 #include "can/error_frame.hpp"
 
 #include <gtest/gtest.h>
@@ -87,37 +88,48 @@ TEST(ErrorFrame, ShortErrorFramesReadMissingBytesAsUnspecified) {
   EXPECT_EQ(classify_error_frame(f)->state, ControllerState::unchanged);
 }
 
-TEST(BusStateTracker, FollowsErrorFramesAndLink) {
+TEST(BusStateTracker, FollowsTheInterfacesControllerStateAndTheLink) {
   BusStateTracker t;
   EXPECT_EQ(t.state(), BusState::active);
-  t.on_error_frame(
-      *classify_error_frame(error_frame(CAN_ERR_CRTL, {{1, CAN_ERR_CRTL_TX_WARNING}})));
+  EXPECT_EQ(t.source(), BusStateSource::link_only);
+  t.on_interface_state(CanState::error_warning);
+  EXPECT_EQ(t.source(), BusStateSource::interface);
   EXPECT_EQ(t.state(), BusState::warning);
-  t.on_error_frame(
-      *classify_error_frame(error_frame(CAN_ERR_CRTL, {{1, CAN_ERR_CRTL_TX_PASSIVE}})));
+  t.on_interface_state(CanState::error_passive);
   EXPECT_EQ(t.state(), BusState::passive);
-  t.on_frame_transferred();  // a passive controller still transfers: stays passive
-  EXPECT_EQ(t.state(), BusState::passive);
-  t.on_error_frame(*classify_error_frame(error_frame(CAN_ERR_BUSOFF)));
+  t.on_interface_state(CanState::bus_off);
   EXPECT_EQ(t.state(), BusState::bus_off);
-  t.on_error_frame(
-      *classify_error_frame(error_frame(CAN_ERR_CRTL, {{1, CAN_ERR_CRTL_RX_OVERFLOW}})));
-  EXPECT_EQ(t.state(), BusState::bus_off);  // no state in it: unchanged
-  t.on_error_frame(*classify_error_frame(error_frame(CAN_ERR_RESTARTED)));
+  t.on_interface_state(CanState::error_active);
   EXPECT_EQ(t.state(), BusState::active);
+  // A stopped or sleeping controller is not on the bus, whatever the link says.
+  t.on_interface_state(CanState::stopped);
+  EXPECT_EQ(t.state(), BusState::down);
+  t.on_interface_state(CanState::sleeping);
+  EXPECT_EQ(t.state(), BusState::down);
 
-  t.on_error_frame(*classify_error_frame(error_frame(CAN_ERR_BUSOFF)));
-  t.on_frame_transferred();  // traffic proves the controller recovered
-  EXPECT_EQ(t.state(), BusState::active);
-
-  t.on_error_frame(
-      *classify_error_frame(error_frame(CAN_ERR_CRTL, {{1, CAN_ERR_CRTL_TX_PASSIVE}})));
+  t.on_interface_state(CanState::error_passive);
   t.on_link(LinkState::down);
   EXPECT_EQ(t.state(), BusState::down);
   t.on_link(LinkState::gone);
   EXPECT_EQ(t.state(), BusState::down);
-  t.on_link(LinkState::up);  // a link that comes back starts error active
+  t.on_link(LinkState::up);  // a link that comes back starts error active (then is asked)
   EXPECT_EQ(t.state(), BusState::active);
+  EXPECT_EQ(t.controller(), CanState::error_active);
+  EXPECT_EQ(t.source(), BusStateSource::interface);
+}
+
+TEST(BusStateTracker, WithoutAControllerStateOnlyTheLinkCounts) {
+  BusStateTracker t;
+  t.on_interface_state(std::nullopt);  // vcan, vxcan
+  EXPECT_EQ(t.source(), BusStateSource::link_only);
+  EXPECT_EQ(t.state(), BusState::active);
+  t.on_link(LinkState::down);
+  EXPECT_EQ(t.state(), BusState::down);
+  t.on_link(LinkState::up);
+  EXPECT_EQ(t.state(), BusState::active);
+  EXPECT_EQ(t.source(), BusStateSource::link_only);
+  EXPECT_EQ(bus_state_source_name(BusStateSource::link_only), "link only");
+  EXPECT_EQ(bus_state_source_name(BusStateSource::interface), "interface");
 }
 
 }  // namespace

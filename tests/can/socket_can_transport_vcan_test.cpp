@@ -1,7 +1,10 @@
 // The SocketCAN transport on real sockets (vcan0, under tools/vcan-run, as root): kernel filters
-// and timestamps, error frames, ENOBUFS from a full qdisc (sch_plug holds frames until released),
-// and the interface going down/up and being deleted/recreated while a sender runs.
+// and timestamps, error frames from anyone (counted, never the bus state: vcan reports no
+// controller state), the rtnetlink query on vcan0, ENOBUFS from a full qdisc (sch_plug holds
+// frames until released), and the interface going down/up and being deleted/recreated while a
+// sender runs.
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <optional>
@@ -16,6 +19,7 @@
 
 #include <linux/can/error.h>
 
+#include "can/link_query.hpp"
 #include "can/messages.hpp"
 #include "can/raw_protocol.hpp"
 #include "can/socket_can_transport.hpp"
@@ -151,11 +155,23 @@ TEST(SocketCanTransport, ReceivesOnlyFilteredFramesWithKernelTimestamps) {
   EXPECT_EQ(got.size(), 2u);
 }
 
-TEST(SocketCanTransport, ErrorFramesSetTheBusState) {
+// Issue 11 item 4: error frames from anyone. Any local process can send CAN_ERR_FLAG frames on
+// vcan0 (here a second raw socket claims warning, error-passive and bus-off); vcan reports no
+// controller state, so BusState stays Active and the frames are only counted.
+TEST(SocketCanTransport, ErrorFramesFromAnyoneDoNotChangeTheBusStateOfVcan) {
   boost::asio::io_context io;
   std::vector<BusState> changes;
   SocketCanTransport t(io.get_executor(), config(), {}, [&](BusState s) { changes.push_back(s); });
   t.start();
+  // Known when start() returns: what the gateway logs.
+  EXPECT_EQ(t.bus_state_source(), BusStateSource::link_only);
+  const std::optional<InterfaceReport> report = t.interface_report();
+  ASSERT_TRUE(report);
+  EXPECT_EQ(report->kind(), "vcan");
+  EXPECT_TRUE(report->up);
+  EXPECT_EQ(report->can_state, std::nullopt);
+  EXPECT_EQ(report->error_counters, std::nullopt);
+
   Listener injector(io);
   const auto inject = [&](canid_t classes, std::uint8_t crtl) {
     can_frame e{};
@@ -165,19 +181,52 @@ TEST(SocketCanTransport, ErrorFramesSetTheBusState) {
     const auto before = t.counters().error_frames;
     injector.send(e);
     EXPECT_TRUE(run_until(io, [&] { return t.counters().error_frames > before; }));
+    EXPECT_EQ(t.bus_state(), BusState::active);
   };
   inject(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING);
-  EXPECT_EQ(t.bus_state(), BusState::warning);
   inject(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE);
-  EXPECT_EQ(t.bus_state(), BusState::passive);
+  inject(CAN_ERR_CRTL, CAN_ERR_CRTL_RX_PASSIVE);
   inject(CAN_ERR_BUSOFF, 0);
-  EXPECT_EQ(t.bus_state(), BusState::bus_off);
   inject(CAN_ERR_RESTARTED, 0);
+  io.restart();
+  io.run_for(50ms);
   EXPECT_EQ(t.bus_state(), BusState::active);
-  EXPECT_EQ(changes, (std::vector<BusState>{BusState::warning, BusState::passive, BusState::bus_off,
-                                            BusState::active}));
-  EXPECT_EQ(t.counters().error_frames, 4u);
-  EXPECT_EQ(t.counters().frames_received, 0u);  // error frames are not data
+  EXPECT_TRUE(changes.empty());
+  const TransportCounters c = t.counters();
+  EXPECT_EQ(c.error_frames, 5u);
+  EXPECT_EQ(c.error_frames_with_state, 5u);
+  EXPECT_EQ(c.frames_received, 0u);  // error frames are not data
+  EXPECT_EQ(c.interface_requeries_on_hint, 0u);
+  EXPECT_EQ(c.interface_query_failures, 0u);
+  EXPECT_GE(c.interface_queries, 1u);
+  EXPECT_EQ(t.bus_state_source(), BusStateSource::link_only);
+}
+
+TEST(LinkQuery, Vcan0IsKindVcanWithoutControllerStateAndAMissingIndexIsEnodev) {
+  boost::asio::io_context io;
+  LinkQuery q(io.get_executor());
+  ASSERT_FALSE(q.open());
+  std::error_code ec;
+  const int index = interface_index("vcan0", ec);
+  ASSERT_FALSE(ec);
+  const LinkReply r = q.query(index, 2s);
+  ASSERT_EQ(r.kind, LinkReplyKind::report) << r.error;
+  EXPECT_EQ(r.report.index, index);
+  EXPECT_EQ(r.report.kind(), "vcan");
+  EXPECT_TRUE(r.report.up);
+  EXPECT_EQ(r.report.can_state, std::nullopt);
+  EXPECT_EQ(r.report.error_counters, std::nullopt);
+
+  const LinkReply missing = q.query(99999, 2s);
+  EXPECT_EQ(missing.kind, LinkReplyKind::error);
+  EXPECT_EQ(missing.error, ENODEV);
+
+  sh("ip link set vcan0 down");
+  const LinkReply down = q.query(index, 2s);
+  ASSERT_EQ(down.kind, LinkReplyKind::report);
+  EXPECT_FALSE(down.report.up);
+  EXPECT_EQ(down.report.can_state, std::nullopt);  // vcan has no STOPPED either
+  sh("ip link set vcan0 up");
 }
 
 // sch_plug queues frames in the qdisc until told to release them; with a 64-byte limit it holds

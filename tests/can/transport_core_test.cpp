@@ -1,12 +1,17 @@
 // The transport's decision logic with a fake port and a fake clock: ENOBUFS retries (counted, on a
 // short timer that backs off), EAGAIN waits, ENETDOWN down/probe/resume, ENODEV reopen with
-// backoff, and the queue policy while the driver refuses frames.
+// backoff, the queue policy while the driver refuses frames, and where the bus state comes from
+// (the interface's report; error frames are counted and at most make the core ask again).
 #include "can/transport_core.hpp"
 
 #include <deque>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <linux/can/error.h>
 
 #include "tests/can/test_frames.hpp"
 
@@ -24,6 +29,8 @@ class FakePort : public CanPort {
   std::deque<std::error_code> reopen_results;
   int reopens = 0;
   int probes = 0;
+  std::deque<std::error_code> request_results;  // consumed per request; empty = sent
+  int requests = 0;
 
   std::error_code write(const can_frame& f) noexcept override {
     ++writes;
@@ -38,6 +45,13 @@ class FakePort : public CanPort {
   LinkState probe_link() noexcept override {
     ++probes;
     return link;
+  }
+  std::error_code request_interface_report() noexcept override {
+    ++requests;
+    if (request_results.empty()) return {};
+    const std::error_code ec = request_results.front();
+    request_results.pop_front();
+    return ec;
   }
   std::error_code reopen() noexcept override {
     ++reopens;
@@ -293,17 +307,192 @@ TEST(TransportCore, OtherSendErrorsDropTheFrameAndCountMustDeliverSeparately) {
   EXPECT_EQ(c.frames_not_sent(), 2u);
 }
 
-TEST(TransportCore, ErrorFramesDriveTheBusState) {
+can_frame error_frame(canid_t classes, std::uint8_t controller = 0) {
+  can_frame f{};
+  f.can_id = CAN_ERR_FLAG | classes;
+  f.len = CAN_ERR_DLC;
+  f.data[1] = controller;
+  return f;
+}
+const can_frame kWarning = error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_WARNING);
+const can_frame kPassive = error_frame(CAN_ERR_CRTL, CAN_ERR_CRTL_TX_PASSIVE);
+const can_frame kBusOff = error_frame(CAN_ERR_BUSOFF);
+const can_frame kRestarted = error_frame(CAN_ERR_RESTARTED);
+
+InterfaceReport report(std::string_view kind, std::optional<CanState> state, bool up = true) {
+  InterfaceReport r;
+  r.index = 3;
+  r.up = up;
+  r.carrier = up;
+  r.set_kind(kind);
+  r.can_state = state;
+  return r;
+}
+
+// What SocketCanTransport::start() does: ask at once, and feed the answer.
+void first_report(TransportCore& core, FakePort& port, const InterfaceReport& r,
+                  TransportClock::time_point now = t0) {
+  core.query_interface_soon(now);
+  core.service(port, now);
+  ASSERT_TRUE(core.interface_query_in_flight());
+  core.on_interface_report(r, now);
+}
+
+// Issue 11 item 4: on vcan any local process can send CAN_ERR_FLAG frames, and they drove
+// GatewayHealth.BusState through Warning/Passive/BusOff.
+TEST(TransportCore, ErrorFramesFromAnyoneDoNotChangeTheBusStateOfAnInterfaceWithoutState) {
   TransportCore core(4, kTimings);
-  can_frame busoff{};
-  busoff.can_id = CAN_ERR_FLAG | 0x40;  // CAN_ERR_BUSOFF
-  busoff.len = 8;
-  core.on_error_frame(busoff);
+  FakePort port;
+  // Before any report, and after one that has no controller state (vcan), alike.
+  for (bool reported : {false, true}) {
+    if (reported) first_report(core, port, report("vcan", std::nullopt));
+    const int requests = port.requests;
+    for (const can_frame& f : {kWarning, kPassive, kBusOff, kRestarted, kBusOff}) {
+      core.on_error_frame(f, t0 + 10ms);
+      EXPECT_EQ(core.bus_state(), BusState::active);
+    }
+    EXPECT_EQ(core.bus_state_source(), BusStateSource::link_only);
+    core.service(port, t0 + 20ms);
+    EXPECT_EQ(port.requests, requests) << "error frames on vcan make no queries";
+  }
+  const TransportCounters c = core.counters();
+  EXPECT_EQ(c.error_frames, 10u);
+  EXPECT_EQ(c.error_frames_with_state, 10u);
+  EXPECT_EQ(c.interface_requeries_on_hint, 0u);
+  ASSERT_TRUE(core.interface_report());
+  EXPECT_EQ(core.interface_report()->kind(), "vcan");
+  // The link still counts.
+  core.on_receive_error(err(std::errc::network_down), t0 + 30ms);
+  EXPECT_EQ(core.bus_state(), BusState::down);
+}
+
+TEST(TransportCore, TheInterfaceStateWinsOverErrorFrames) {
+  TransportCore core(4, kTimings);
+  FakePort port;
+  first_report(core, port, report("can", CanState::error_passive));
+  EXPECT_EQ(core.bus_state_source(), BusStateSource::interface);
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+  core.on_error_frame(kRestarted, t0 + 1ms);  // claims error active
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+  core.on_error_frame(kBusOff, t0 + 2ms);
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+  // The interface, asked again, says what is true.
+  core.service(port, t0 + 100ms);
+  EXPECT_EQ(port.requests, 2);
+  core.on_interface_report(report("can", CanState::bus_off), t0 + 101ms);
   EXPECT_EQ(core.bus_state(), BusState::bus_off);
-  EXPECT_EQ(core.counters().error_frames, 1u);
-  core.on_frame_received();
+  core.on_error_frame(kRestarted, t0 + 102ms);
+  EXPECT_EQ(core.bus_state(), BusState::bus_off);
+  core.on_interface_report(report("can", CanState::error_active), t0 + 250ms);
   EXPECT_EQ(core.bus_state(), BusState::active);
-  EXPECT_EQ(core.counters().frames_received, 1u);
+}
+
+TEST(TransportCore, AnErrorFrameTriggersARequeryNotAStateChange) {
+  TransportCore core(4, kTimings);
+  FakePort port;
+  first_report(core, port, report("can", CanState::error_active));
+  EXPECT_EQ(core.next_interface_query_at(), t0 + 1s);  // the slow poll
+
+  core.on_error_frame(kPassive, t0 + 10ms);
+  EXPECT_EQ(core.bus_state(), BusState::active);
+  // Brought forward, but not sooner than state_requery_min_gap after the last query.
+  EXPECT_EQ(core.next_interface_query_at(), t0 + 100ms);
+  core.service(port, t0 + 50ms);
+  EXPECT_EQ(port.requests, 1);
+  core.service(port, t0 + 100ms);
+  EXPECT_EQ(port.requests, 2);
+  EXPECT_EQ(core.next_interface_query_at(), t0 + 1100ms);  // the in-flight query's deadline
+  core.on_interface_report(report("can", CanState::error_passive), t0 + 101ms);
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+
+  // A flood of error frames: at most one query per 100 ms.
+  auto now = t0 + 101ms;
+  for (int i = 0; i < 1000; ++i) {
+    now += 1ms;
+    core.on_error_frame(i % 2 ? kBusOff : kWarning, now);
+    core.service(port, now);
+    if (core.interface_query_in_flight())
+      core.on_interface_report(report("can", CanState::error_passive), now);
+  }
+  EXPECT_GE(port.requests, 2 + 9);
+  EXPECT_LE(port.requests, 2 + 10);
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+  const TransportCounters c = core.counters();
+  EXPECT_EQ(c.error_frames, 1001u);
+  EXPECT_EQ(c.interface_queries, static_cast<std::uint64_t>(port.requests));
+  EXPECT_GE(c.interface_requeries_on_hint, 10u);
+}
+
+TEST(TransportCore, TheInterfaceIsPolledWhileTheLinkIsUpAndAskedAtOnceWhenItComesBack) {
+  TransportCore core(4, kTimings);
+  FakePort port;
+  first_report(core, port, report("can", CanState::error_warning));
+  core.service(port, t0 + 999ms);
+  EXPECT_EQ(port.requests, 1);
+  core.service(port, t0 + 1s);
+  EXPECT_EQ(port.requests, 2);
+  core.on_interface_report(report("can", CanState::error_warning), t0 + 1s);
+
+  // Down: no queries, the state is Down.
+  core.on_receive_error(err(std::errc::network_down), t0 + 1500ms);
+  EXPECT_EQ(core.bus_state(), BusState::down);
+  EXPECT_EQ(core.next_interface_query_at(), std::nullopt);
+  port.link = LinkState::down;
+  core.service(port, t0 + 1700ms);
+  core.service(port, t0 + 2100ms);
+  EXPECT_EQ(port.requests, 2);
+
+  // Up again: error active until the interface, asked at once, says otherwise.
+  port.link = LinkState::up;
+  core.service(port, t0 + 2300ms);
+  EXPECT_EQ(port.requests, 3);
+  EXPECT_EQ(core.bus_state(), BusState::active);
+  core.on_interface_report(report("can", CanState::error_passive), t0 + 2300ms);
+  EXPECT_EQ(core.bus_state(), BusState::passive);
+}
+
+TEST(TransportCore, AStoppedControllerIsDown) {
+  TransportCore core(4, kTimings);
+  FakePort port;
+  first_report(core, port, report("can", CanState::stopped, false));
+  EXPECT_EQ(core.bus_state(), BusState::down);
+  EXPECT_EQ(core.bus_state_source(), BusStateSource::interface);
+}
+
+TEST(TransportCore, FailedQueriesKeepTheLastStateUntilSeveralInARowFallBackToTheLinkOnly) {
+  TransportCore core(4, kTimings);
+  FakePort port;
+  first_report(core, port, report("can", CanState::bus_off));
+  auto now = t0;
+  // Unanswered: the deadline passes.
+  now += 1s;
+  core.service(port, now);
+  EXPECT_TRUE(core.interface_query_in_flight());
+  now += 1s;
+  core.service(port, now);  // timed out; the next poll is a second later
+  EXPECT_FALSE(core.interface_query_in_flight());
+  EXPECT_EQ(core.counters().interface_query_failures, 1u);
+  EXPECT_EQ(core.bus_state(), BusState::bus_off);
+  // Refused at once (sendto failed), then answered with an error.
+  port.request_results = {err(std::errc::no_buffer_space)};
+  now += 1s;
+  core.service(port, now);
+  EXPECT_EQ(core.counters().interface_query_failures, 2u);
+  EXPECT_EQ(core.bus_state(), BusState::bus_off);
+  EXPECT_EQ(core.bus_state_source(), BusStateSource::interface);
+  now += 1s;
+  core.service(port, now);
+  core.on_interface_query_failed(err(std::errc::bad_message), now);
+  EXPECT_EQ(core.counters().interface_query_failures, 3u);
+  EXPECT_EQ(core.bus_state_source(), BusStateSource::link_only);
+  EXPECT_EQ(core.bus_state(), BusState::active);
+  EXPECT_FALSE(core.interface_report());
+  // Polling goes on, and an answer brings the interface back as the source.
+  now += 1s;
+  core.service(port, now);
+  core.on_interface_report(report("can", CanState::error_warning), now);
+  EXPECT_EQ(core.bus_state(), BusState::warning);
+  EXPECT_EQ(core.counters().interface_queries, 5u);
 }
 
 TEST(TransportCore, RxQueueOverflowCountsTheKernelsRunningTotal) {
