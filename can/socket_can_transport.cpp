@@ -1,5 +1,7 @@
 #include "can/socket_can_transport.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <optional>
@@ -7,6 +9,7 @@
 #include <time.h>
 
 #include <boost/asio/post.hpp>
+#include <boost/asio/socket_base.hpp>
 #include <boost/asio/steady_timer.hpp>
 
 #include <net/if.h>
@@ -26,11 +29,20 @@ std::error_code to_std(const boost::system::error_code& ec) noexcept {
   return {ec.value(), std::generic_category()};
 }
 
+// Receive batching: one recvmmsg takes up to kBatch frames; one readiness handles at most
+// kFramesPerTurn, then yields to the other handlers (a flood must not starve the timers and the
+// serial port).
+constexpr unsigned kBatch = 32;
+constexpr unsigned kFramesPerTurn = 64;
+// Per frame: SCM_TIMESTAMPNS (CMSG_SPACE(16) = 32) and SO_RXQ_OVFL (CMSG_SPACE(4) = 24), with
+// room to spare; a cut control area (MSG_CTRUNC) only loses those two values, never the frame.
+constexpr std::size_t kControlBytes = 64;
 // How long start() waits for the interface's first report (the kernel answers inside the send;
 // this only bounds a pathological case).
 constexpr std::chrono::milliseconds kFirstReportWait{200};
 
-// Control messages of one recvmsg, walked by hand: the CMSG_* macros are C casts (-Werror).
+// Control messages of one received message, walked by hand: the CMSG_* macros are C casts
+// (-Werror).
 template <class F>
 void for_each_cmsg(const msghdr& msg, F&& f) {
   const auto* p = static_cast<const unsigned char*>(msg.msg_control);
@@ -63,7 +75,11 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
         query_timer_(ex),
         drain_timer_(ex),
         link_query_(ex),
-        core_(config_.tx_capacity, config_.timings) {}
+        core_(config_.tx_capacity, config_.timings) {
+    for (unsigned i = 0; i < kBatch; ++i) {
+      rx_iov_[i] = iovec{&rx_frames_[i], sizeof(can_frame)};
+    }
+  }
 
   void start() {
     std::error_code ec = open_and_bind();
@@ -167,6 +183,10 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     if (!ec) socket_.set_option(ReceiveOwnMessages(config_.receive_own), ec);
     if (!ec) socket_.set_option(KernelTimestamps(true), ec);
     if (!ec) socket_.set_option(ReceiveQueueOverflowCount(true), ec);
+    if (!ec && config_.receive_buffer_bytes > 0) {
+      socket_.set_option(
+          boost::asio::socket_base::receive_buffer_size(config_.receive_buffer_bytes), ec);
+    }
     if (!ec) socket_.non_blocking(true, ec);
     if (ec) return to_std(ec);
     std::error_code sec;
@@ -191,67 +211,108 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
       service();
       return;
     }
-    // Drain a bounded batch, then yield to the other handlers.
-    for (int i = 0; i < 64; ++i) {
-      ReceivedFrame rf;
-      const std::error_code rec = receive_one(rf);
-      if (rec == std::errc::resource_unavailable_try_again ||
-          rec == std::errc::operation_would_block) {
-        break;
-      }
-      if (rec) {
-        core_.on_receive_error(rec, TransportClock::now());
+    drain_receive_queue(gen);
+  }
+
+  // Up to kFramesPerTurn frames in batches of kBatch. A batch that comes back short means the
+  // queue was empty: wait for readiness again. Stopping at the limit with frames left, the rest
+  // is read from a posted handler instead, because the reactor is edge-triggered and would not
+  // report the frames already queued again.
+  void drain_receive_queue(std::uint64_t gen) {
+    // One clock reading per turn: in UML a clock_gettime is a system call.
+    const auto now = TransportClock::now();
+    unsigned handled = 0;
+    unsigned errors = 0;
+    bool maybe_more = true;
+    while (maybe_more && handled < kFramesPerTurn) {
+      const unsigned want = std::min(kBatch, kFramesPerTurn - handled);
+      const int n = receive_batch(want);
+      if (n < 0) {
+        const std::error_code rec = last_errno();
+        if (rec == std::errc::resource_unavailable_try_again ||
+            rec == std::errc::operation_would_block) {
+          maybe_more = false;
+          break;
+        }
+        core_.on_receive_error(rec, now);
         if (core_.link() == LinkState::gone) {
           service();  // the socket is unbound: reopen will arm a receive on the new one
           return;
         }
+        // The kernel reports a socket error (ENETDOWN) once, ahead of the frames still queued:
+        // read on. An error that does not clear is left to the next readiness.
+        if (++errors == 4) {
+          maybe_more = false;
+          break;
+        }
         continue;
       }
-      if ((rf.frame.can_id & CAN_ERR_FLAG) != 0) {
-        core_.on_error_frame(rf.frame, TransportClock::now());
-        continue;
+      const auto count = static_cast<unsigned>(n);
+      maybe_more = count == want;
+      for (unsigned i = 0; i < count; ++i) {
+        ++handled;
+        if (!deliver(i, now)) continue;
+        if (stopped_ || gen != generation_) return;  // the handler stopped or restarted us
       }
-      core_.on_frame_received();
-      if (on_frame_) on_frame_(rf);
-      if (stopped_ || gen != generation_) return;  // the handler stopped or restarted us
     }
-    arm_receive();
+    if (maybe_more) {
+      boost::asio::post(socket_.get_executor(), [self = shared_from_this(), gen] {
+        if (!self->stopped_ && gen == self->generation_) self->drain_receive_queue(gen);
+      });
+    } else {
+      arm_receive();
+    }
     service();
   }
 
-  std::error_code receive_one(ReceivedFrame& out) noexcept {
-    iovec iov{&out.frame, sizeof out.frame};
-    alignas(cmsghdr) unsigned char control[256];
-    sockaddr_can addr{};
-    msghdr msg{};
-    msg.msg_name = &addr;
-    msg.msg_namelen = sizeof addr;
-    msg.msg_iov = &iov;
-    msg.msg_iovlen = 1;
-    msg.msg_control = control;
-    msg.msg_controllen = sizeof control;
-    const ssize_t n = ::recvmsg(socket_.native_handle(), &msg, MSG_DONTWAIT);
-    if (n < 0) return last_errno();
-    if (static_cast<std::size_t>(n) != sizeof out.frame) {
-      return std::make_error_code(std::errc::message_size);
+  // One recvmmsg into the preallocated slots: the count, or -1 with errno.
+  int receive_batch(unsigned want) noexcept {
+    for (unsigned i = 0; i < want; ++i) {
+      msghdr& h = rx_msgs_[i].msg_hdr;
+      h = msghdr{};
+      h.msg_iov = &rx_iov_[i];
+      h.msg_iovlen = 1;
+      h.msg_control = rx_control_[i].data();
+      h.msg_controllen = kControlBytes;
+      rx_msgs_[i].msg_len = 0;
     }
-    for_each_cmsg(msg, [&](const cmsghdr& h, const unsigned char* data, std::size_t len) {
-      if (h.cmsg_level != SOL_SOCKET) return;
-      if (h.cmsg_type == SCM_TIMESTAMPNS && len >= sizeof(timespec)) {
+    core_.on_receive_call();
+    return ::recvmmsg(socket_.native_handle(), rx_msgs_.data(), want, MSG_DONTWAIT, nullptr);
+  }
+
+  // Slot i of the last batch to the core and the frame handler; true when the handler ran.
+  bool deliver(unsigned i, TransportClock::time_point now) {
+    const msghdr& h = rx_msgs_[i].msg_hdr;
+    if (rx_msgs_[i].msg_len != sizeof(can_frame) || (h.msg_flags & MSG_TRUNC) != 0) {
+      // Not a classic frame (CAN FD is not enabled, so this is not expected): counted.
+      core_.on_receive_error(std::make_error_code(std::errc::message_size), now);
+      return false;
+    }
+    ReceivedFrame rf;
+    rf.frame = rx_frames_[i];
+    for_each_cmsg(h, [&](const cmsghdr& c, const unsigned char* data, std::size_t len) {
+      if (c.cmsg_level != SOL_SOCKET) return;
+      if (c.cmsg_type == SCM_TIMESTAMPNS && len >= sizeof(timespec)) {
         timespec ts;
         std::memcpy(&ts, data, sizeof ts);
-        out.kernel_time = std::chrono::system_clock::time_point(
+        rf.kernel_time = std::chrono::system_clock::time_point(
             std::chrono::duration_cast<std::chrono::system_clock::duration>(
                 std::chrono::seconds(ts.tv_sec) + std::chrono::nanoseconds(ts.tv_nsec)));
-      } else if (h.cmsg_type == SO_RXQ_OVFL && len >= sizeof(std::uint32_t)) {
+      } else if (c.cmsg_type == SO_RXQ_OVFL && len >= sizeof(std::uint32_t)) {
         std::uint32_t dropped;
         std::memcpy(&dropped, data, sizeof dropped);
         core_.on_rx_queue_overflow(dropped);
       }
     });
-    out.own_echo = (msg.msg_flags & MSG_CONFIRM) != 0;
-    out.from_local_host = (msg.msg_flags & MSG_DONTROUTE) != 0;
-    return {};
+    rf.own_echo = (h.msg_flags & MSG_CONFIRM) != 0;
+    rf.from_local_host = (h.msg_flags & MSG_DONTROUTE) != 0;
+    if ((rf.frame.can_id & CAN_ERR_FLAG) != 0) {
+      core_.on_error_frame(rf.frame, now);
+      return false;
+    }
+    core_.on_frame_received();
+    if (on_frame_) on_frame_(rf);
+    return true;
   }
 
   void arm_link_query_wait() {
@@ -375,6 +436,12 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   LinkQuery link_query_;
   std::uint64_t link_query_generation_ = 0;
   TransportCore core_;
+  // The receive batch, allocated once with the transport: nothing is allocated per frame.
+  std::array<can_frame, kBatch> rx_frames_{};
+  std::array<iovec, kBatch> rx_iov_{};
+  std::array<mmsghdr, kBatch> rx_msgs_{};
+  struct alignas(cmsghdr) ControlArea : std::array<unsigned char, kControlBytes> {};
+  std::array<ControlArea, kBatch> rx_control_{};
   int bound_index_ = 0;
   std::uint64_t generation_ = 0;
   bool stopped_ = true;

@@ -1,9 +1,9 @@
 // The gateway's CAN transport: one CAN_RAW socket (classic CAN; CAN FD is out of scope, see
 // docs/can-protocol.md) on a Boost.Asio executor. Receives the frames passing the kernel filters
-// with their kernel timestamps, counts error frames, watches the link, asks the interface for its
-// controller state over rtnetlink (can/link_query.hpp), and sends through the bounded queue with
-// the retry/down/reopen policy of can/transport_core.hpp; the Asio handlers here only perform the
-// I/O that policy asks for.
+// with their kernel timestamps (in recvmmsg batches), counts error frames, watches the link, asks
+// the interface for its controller state over rtnetlink (can/link_query.hpp), and sends through
+// the bounded queue with the retry/down/reopen policy of can/transport_core.hpp; the Asio
+// handlers here only perform the I/O that policy asks for.
 //
 // Threading: every member function must be called on the executor's thread (or with the
 // executor's strand held); handlers run there too. Destroying the transport cancels everything;
@@ -34,8 +34,9 @@ struct TransportConfig {
   std::string interface {};           // e.g. "can0", "vcan0"
   std::vector<can_filter> filters{};  // data frames to receive; empty = none
   can_err_mask_t error_mask = kDefaultErrorMask;
-  bool loopback = true;      // other local sockets (candump) see our frames
-  bool receive_own = false;  // this socket receives its own frames
+  bool loopback = true;          // other local sockets (candump) see our frames
+  bool receive_own = false;      // this socket receives its own frames
+  int receive_buffer_bytes = 0;  // SO_RCVBUF; 0 = the kernel's default (rmem_default)
   std::size_t tx_capacity = 32;
   TransportTimings timings{};
 };

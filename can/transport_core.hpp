@@ -77,6 +77,7 @@ struct TransportCounters {
   std::uint64_t reopen_attempts = 0;
   std::uint64_t reopens = 0;  // successful reopens
   std::uint64_t frames_received = 0;
+  std::uint64_t receive_calls = 0;  // recvmmsg calls (frames_received / receive_calls: batching)
   // Error frames received, from the controller or from any local process: counted, never taken
   // as the bus state.
   std::uint64_t error_frames = 0;
@@ -134,6 +135,7 @@ class TransportCore {
 
   void on_writable() noexcept { waiting_writable_ = false; }
   void on_frame_received() noexcept;
+  void on_receive_call() noexcept { ++counters_.receive_calls; }
   void on_error_frame(const can_frame& f, TransportClock::time_point now) noexcept;
   void on_receive_error(std::error_code ec, TransportClock::time_point now) noexcept;
   void on_rx_queue_overflow(std::uint32_t dropped_total) noexcept;

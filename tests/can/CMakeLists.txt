@@ -17,8 +17,9 @@ cgw_add_unit_test(can_unit_tests
     tx_queue_test.cpp
   LIBS cgw::can)
 
-# Real sockets on vcan0: filters, timestamps, error frames from anyone, the rtnetlink query,
-# ENOBUFS (sch_plug qdisc), interface down/up and delete/recreate while a sender runs.
+# Real sockets on vcan0: filters, timestamps, recvmmsg bursts and receive-queue overflow, error
+# frames from anyone, the rtnetlink query, ENOBUFS (sch_plug qdisc), interface down/up and
+# delete/recreate while a sender runs.
 cgw_add_vcan_test(can_transport_vcan_test
   SOURCES socket_can_transport_vcan_test.cpp
   LIBS cgw::can

@@ -1,11 +1,12 @@
 // The SocketCAN transport on real sockets (vcan0, under tools/vcan-run, as root): kernel filters
-// and timestamps, error frames from anyone (counted, never the bus state: vcan reports no
-// controller state), the rtnetlink query on vcan0, ENOBUFS from a full qdisc (sch_plug holds
-// frames until released), and the interface going down/up and being deleted/recreated while a
-// sender runs.
+// and timestamps, recvmmsg batches and receive-queue overflow, error frames from anyone (counted,
+// never the bus state: vcan reports no controller state), the rtnetlink query on vcan0, ENOBUFS
+// from a full qdisc (sch_plug holds frames until released), and the interface going down/up and
+// being deleted/recreated while a sender runs.
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -227,6 +228,87 @@ TEST(LinkQuery, Vcan0IsKindVcanWithoutControllerStateAndAMissingIndexIsEnodev) {
   EXPECT_FALSE(down.report.up);
   EXPECT_EQ(down.report.can_state, std::nullopt);  // vcan has no STOPPED either
   sh("ip link set vcan0 up");
+}
+
+// The receive path takes frames in recvmmsg batches: a burst queued at once arrives complete,
+// in order, each with its own kernel timestamp, in a handful of system calls.
+TEST(SocketCanTransport, ABurstOf200FramesArrivesInOrderWithTimestampsInFewCalls) {
+  boost::asio::io_context io;
+  std::vector<ReceivedFrame> got;
+  SocketCanTransport t(io.get_executor(), config({{0x100, CAN_SFF_MASK | CAN_EFF_FLAG}}),
+                       [&](const ReceivedFrame& f) { got.push_back(f); });
+  t.start();
+  io.restart();
+  io.run_for(20ms);  // start()'s posted work
+  const auto calls_before = t.counters().receive_calls;
+  Listener peer(io);
+  const auto before = std::chrono::system_clock::now();
+  constexpr int kBurst = 200;  // fits the default receive buffer (about 270 frames on 6.1)
+  for (int i = 0; i < kBurst; ++i) {
+    can_frame f{};
+    f.can_id = 0x100;
+    f.len = 2;
+    f.data[0] = static_cast<std::uint8_t>(i & 0xff);
+    f.data[1] = static_cast<std::uint8_t>(i >> 8);
+    peer.send(f);
+  }
+  const auto after_send = std::chrono::system_clock::now();
+  ASSERT_TRUE(run_until(io, [&] { return got.size() >= kBurst; }));
+  ASSERT_EQ(got.size(), static_cast<std::size_t>(kBurst));
+  for (int i = 0; i < kBurst; ++i) {
+    const ReceivedFrame& f = got[static_cast<std::size_t>(i)];
+    ASSERT_EQ(f.frame.data[0] | (f.frame.data[1] << 8), i) << "out of order at " << i;
+    ASSERT_TRUE(f.kernel_time) << i;
+    EXPECT_GE(*f.kernel_time, before - 1ms);
+    EXPECT_LE(*f.kernel_time, after_send + 1ms);
+    if (i > 0) {
+      EXPECT_LE(*got[static_cast<std::size_t>(i) - 1].kernel_time, *f.kernel_time);
+    }
+    EXPECT_TRUE(f.from_local_host);
+    EXPECT_FALSE(f.own_echo);
+  }
+  const TransportCounters c = t.counters();
+  EXPECT_EQ(c.frames_received, static_cast<std::uint64_t>(kBurst));
+  EXPECT_EQ(c.rx_queue_overflow_drops, 0u);
+  EXPECT_EQ(c.receive_errors, 0u);
+  // 200 frames queued at once: ceil(200 / 32) = 7 calls if they were all there at the first;
+  // one recvmsg per frame would be 200 (plus one EAGAIN per readiness).
+  const auto calls = c.receive_calls - calls_before;
+  EXPECT_GE(calls, 7u);
+  EXPECT_LE(calls, 20u);
+  std::printf("200 frames in %llu receive calls\n", static_cast<unsigned long long>(calls));
+}
+
+// SO_RXQ_OVFL: with a small receive buffer and the io thread busy elsewhere, a flood overflows
+// the socket's queue; the kernel's drop count reaches the transport with the next frame queued
+// after the drops, and every frame sent is either received or counted as dropped.
+TEST(SocketCanTransport, AFullReceiveQueueIsCountedAsRxQueueOverflowDrops) {
+  boost::asio::io_context io;
+  int received = 0;
+  TransportConfig c = config({{0x100, CAN_SFF_MASK | CAN_EFF_FLAG}});
+  c.receive_buffer_bytes = 4096;  // the kernel doubles it: room for about 11 frames
+  SocketCanTransport t(io.get_executor(), c, [&](const ReceivedFrame&) { ++received; });
+  t.start();
+  io.restart();
+  io.run_for(20ms);
+  Listener peer(io);
+  // The io thread does not run while the peer floods: nothing drains the transport's queue.
+  constexpr int kFlood = 300;
+  for (int i = 0; i < kFlood; ++i)
+    peer.send(frame(0x100, static_cast<std::uint8_t>(i)));
+  ASSERT_TRUE(run_until(io, [&] { return received > 0; }));
+  io.restart();
+  io.run_for(100ms);
+  EXPECT_LT(received, kFlood);
+  EXPECT_EQ(t.counters().rx_queue_overflow_drops, 0u) << "no frame queued after the drops yet";
+  peer.send(frame(0x100, 0xEE));  // carries the drop count
+  const int before = received;
+  ASSERT_TRUE(run_until(io, [&] { return received > before; }));
+  const TransportCounters k = t.counters();
+  EXPECT_GT(k.rx_queue_overflow_drops, 0u);
+  EXPECT_EQ(static_cast<std::uint64_t>(received) + k.rx_queue_overflow_drops,
+            static_cast<std::uint64_t>(kFlood + 1))
+      << received << " received, " << k.rx_queue_overflow_drops << " dropped";
 }
 
 // sch_plug queues frames in the qdisc until told to release them; with a 64-byte limit it holds
