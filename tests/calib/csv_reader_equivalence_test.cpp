@@ -4,6 +4,7 @@
 // same errors (line, column and message, byte for byte).
 #include <bit>
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <streambuf>
@@ -366,6 +367,32 @@ TEST(CsvReaderEquivalence, LargeInputsAcrossReadBlocks) {
                              skip, 3);
     expect_same_as_reference(std::string(1500000, '#') + "\n" + header + rows, skip, 4);
     expect_same_as_reference(header + rows + "1,2,3", skip, 5);  // no final newline
+  }
+}
+
+// A line end at, just before and just after the end of a read block (64 KiB from a pipe, 1 MiB
+// from a file of more than that), as "\n" and as "\r\n" split by the block end, then a bad row.
+TEST(CsvReaderEquivalence, LineEndsAroundABlockEnd) {
+  const std::string row = "1.5,2.5,3.5\n";
+  for (const std::size_t block : {std::size_t{65536}, std::size_t{1} << 20}) {
+    for (int shift = -2; shift <= 2; ++shift) {
+      for (const char* eol : {"\n", "\r\n"}) {
+        std::string text = "mx,my,mz\n";
+        while (text.size() + 2 * row.size() < block)
+          text += row;
+        // One row padded with spaces so that its last byte ('\n') is at block - 1 + shift.
+        const auto target = static_cast<std::size_t>(static_cast<long>(block) - 1 + shift);
+        const std::string body = "4,5,6";
+        const std::size_t pad = target + 1 - text.size() - body.size() - std::strlen(eol);
+        text += std::string(pad, ' ') + body + eol;
+        ASSERT_EQ(text.size(), target + 1);
+        text += "7,8,9\n1,2\n";
+        while (text.size() < block + 4096)
+          text += row;
+        for (bool skip : {false, true})
+          expect_same_as_reference(text, skip, static_cast<std::uint64_t>(shift + 10));
+      }
+    }
   }
 }
 

@@ -11,11 +11,12 @@ namespace cgw::calib::cli {
 namespace {
 
 // Speed (issue 12: compass-calibrate on 100k rows in 120 ms, the reader was 190 ms of it): a row
-// is split in place into string_views, a fixed array holds the fields of the known columns, plain
-// decimals take an exact fast path before std::from_chars, and error text is built only for a
-// field that fails. The input is read in large blocks, never a line at a time, and the sample
-// vector is reserved from the input's size. The rules and every message are the earlier reader's
-// (tests/calib/csv_reader_equivalence_test.cpp compares the two on random input).
+// of plain decimals is read in one pass (parse_row_fast); any other row goes through parse_row,
+// which splits it in place into string_views in a fixed array, parses with std::from_chars and
+// builds error text only for a field that fails. The input is read in large blocks, never a line
+// at a time, and the sample vector is reserved from the input's size. The rules and every
+// message are the earlier reader's (tests/calib/csv_reader_equivalence_test.cpp compares the two
+// on random input).
 
 enum Col : std::size_t { kMx, kMy, kMz, kT, kPitch, kRoll, kAx, kAy, kAz, kRef, kKnown };
 constexpr std::array<std::string_view, kKnown> kNames = {"mx",   "my", "mz", "t",  "pitch",
@@ -61,12 +62,10 @@ constexpr std::array<double, 23> kPow10 = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1
 // digit on both sides of a '.'. When the digits as an integer w fit in 53 bits and there are at
 // most 22 after the point, w / 10^k is one correctly rounded division of two exact doubles, the
 // very value std::from_chars returns (Clinger's fast path), in about 5 ns where from_chars takes
-// 13 (compass_calibrate_bench: 5.5 ms of the reader's 21 ms at 100k rows). Anything else
-// (exponents, inf, nan, long mantissas, junk) answers false and goes to from_chars, which also
-// decides every error.
-bool parse_plain_decimal(std::string_view s, double& out) noexcept {
-  const char* p = s.data();
-  const char* const end = p + s.size();
+// 13 (compass_calibrate_bench: 5.5 ms of the reader's 21 ms at 100k rows). Reads from p as far
+// as the number goes and returns where it stopped, or nullptr for anything else (exponents, inf,
+// nan, long mantissas, junk), which from_chars then decides, errors included.
+const char* plain_decimal(const char* p, const char* const end, double& out) noexcept {
   const bool negative = p != end && *p == '-';
   if (negative) ++p;
   std::uint64_t w = 0;
@@ -75,25 +74,27 @@ bool parse_plain_decimal(std::string_view s, double& out) noexcept {
   const char* const int_start = p;
   for (; p != end && *p >= '0' && *p <= '9'; ++p, ++digits)
     w = w * 10 + static_cast<std::uint64_t>(*p - '0');
-  if (p == int_start) return false;
+  if (p == int_start) return nullptr;
   if (p != end && *p == '.') {
     const char* const frac_start = ++p;
     for (; p != end && *p >= '0' && *p <= '9'; ++p, ++digits)
       w = w * 10 + static_cast<std::uint64_t>(*p - '0');
     fraction = static_cast<int>(p - frac_start);
-    if (fraction == 0) return false;
+    if (fraction == 0) return nullptr;
   }
   // 19 digits cannot overflow 64 bits; the 53-bit bound keeps w exact as a double.
-  if (p != end || digits > 19 || fraction > 22 || w > (std::uint64_t{1} << 53)) return false;
+  if (digits > 19 || fraction > 22 || w > (std::uint64_t{1} << 53)) return nullptr;
   const double v = static_cast<double>(w) / kPow10[static_cast<std::size_t>(fraction)];
   out = negative ? -v : v;
-  return true;
+  return p;
 }
 
 NumberStatus parse_number(std::string_view s, double& out) noexcept {
   if (s.empty()) return NumberStatus::empty;
   if (s.front() == '+') s.remove_prefix(1);
-  if (parse_plain_decimal(s, out)) return NumberStatus::ok;
+  if (plain_decimal(s.data(), s.data() + s.size(), out) == s.data() + s.size()) {
+    return NumberStatus::ok;
+  }
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
   if (ptr != s.data() + s.size()) return NumberStatus::not_a_number;
   if (ec == std::errc::result_out_of_range) return NumberStatus::out_of_range;  // 1e400, 1e-400
@@ -164,6 +165,20 @@ CsvError field_error(std::size_t line_no, std::size_t field, std::size_t col, st
   return {line_no, c, std::move(m)};
 }
 
+void fill_sample(const std::array<double, kKnown>& v, const std::array<bool, kKnown>& have,
+                 CalibrationSample& s) noexcept {
+  s.field_sensor = Eigen::Vector3d(v[kMx], v[kMy], v[kMz]);
+  if (have[kT]) s.time_s = v[kT];
+  if (have[kPitch] && have[kRoll]) {
+    s.pitch_sensor_deg = v[kPitch];
+    s.roll_sensor_deg = v[kRoll];
+  }
+  if (have[kAx] && have[kAy] && have[kAz]) {
+    s.accel_sensor = Eigen::Vector3d(v[kAx], v[kAy], v[kAz]);
+  }
+  if (have[kRef]) s.ref_heading_magnetic_deg = v[kRef];
+}
+
 // One data row (already trimmed, not empty, not a comment) into a default-constructed s; false
 // with err filled when malformed. The field count is checked before any value, and values in the
 // order of kNames (not of the fields), so the first error reported is the same as it always was.
@@ -206,16 +221,46 @@ bool parse_row(std::string_view line, std::size_t line_no, const Header& h, Cali
       return false;
     }
   }
-  s.field_sensor = Eigen::Vector3d(v[kMx], v[kMy], v[kMz]);
-  if (have[kT]) s.time_s = v[kT];
-  if (have[kPitch] && have[kRoll]) {
-    s.pitch_sensor_deg = v[kPitch];
-    s.roll_sensor_deg = v[kRoll];
+  fill_sample(v, have, s);
+  return true;
+}
+
+// The row of a well-formed log in one pass over its bytes: the expected number of fields, each
+// known one empty (optional only) or a plain decimal (see plain_decimal) with only whitespace
+// around it. False, with s untouched, for anything else, which parse_row then reads by the full
+// rules and words the error for; where both accept a row they give the same sample.
+bool parse_row_fast(std::string_view line, const Header& h, CalibrationSample& s) noexcept {
+  const std::size_t expected = h.column_of.size();
+  std::array<double, kKnown> v{};
+  std::array<bool, kKnown> have{};
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (std::size_t i = 0; i < expected; ++i) {
+    if (i > 0) {
+      if (p == end) return false;  // fewer fields than the header
+      ++p;                         // the comma
+    }
+    const std::size_t col = h.column_of[i];
+    if (col == kKnown) {
+      while (p != end && *p != ',')
+        ++p;
+      continue;
+    }
+    while (p != end && is_space(*p))
+      ++p;
+    if (p == end || *p == ',') {
+      if (required(col)) return false;
+      continue;  // empty optional field: absent
+    }
+    p = plain_decimal(p, end, v[col]);
+    if (p == nullptr) return false;
+    have[col] = true;
+    while (p != end && is_space(*p))
+      ++p;
+    if (p != end && *p != ',') return false;
   }
-  if (have[kAx] && have[kAy] && have[kAz]) {
-    s.accel_sensor = Eigen::Vector3d(v[kAx], v[kAy], v[kAz]);
-  }
-  if (have[kRef]) s.ref_heading_magnetic_deg = v[kRef];
+  if (p != end) return false;  // more fields than the header
+  fill_sample(v, have, s);
   return true;
 }
 
@@ -240,7 +285,8 @@ class Reader {
     }
     // Parsed in place: no copy of the sample for every row.
     CsvError err;
-    if (parse_row(t, line_no_, header_, r_.data.samples.emplace_back(), err)) return true;
+    CalibrationSample& s = r_.data.samples.emplace_back();
+    if (parse_row_fast(t, header_, s) || parse_row(t, line_no_, header_, s, err)) return true;
     r_.data.samples.pop_back();
     if (!skip_invalid_) {
       r_.error = std::move(err);
@@ -321,16 +367,19 @@ std::size_t remaining_bytes(std::istream& in) {
 }  // namespace
 
 CsvResult read_calibration_csv(std::istream& in, bool skip_invalid) {
-  // Blocks of 1 MiB: a read(2) each for a file, and an early error still stops the reading (a
-  // huge or endless stream with a bad line 2 fails at once, as it did line by line).
-  constexpr std::size_t kBlock = std::size_t{1} << 20;
-  Reader reader(skip_invalid, remaining_bytes(in));
+  // Blocks of up to 1 MiB, a read(2) each for a file, and an early error still stops the reading
+  // (a huge or endless stream with a bad line 2 fails at once, as it did line by line). A small
+  // file gets a block its size (plus one byte, to see the end in the same read), a pipe 64 KiB.
+  const std::size_t size = remaining_bytes(in);
+  const std::size_t block =
+      size > 0 ? std::clamp<std::size_t>(size + 1, 4096, std::size_t{1} << 20) : 65536;
+  Reader reader(skip_invalid, size);
   std::string buf;
   std::size_t offset = 0;  // where buf starts in the input
   std::size_t kept = 0;    // bytes of an unfinished line at the front of buf
   for (;;) {
-    buf.resize(kept + kBlock);
-    in.read(buf.data() + kept, static_cast<std::streamsize>(kBlock));
+    buf.resize(kept + block);
+    in.read(buf.data() + kept, static_cast<std::streamsize>(block));
     const auto got = static_cast<std::size_t>(in.gcount());
     buf.resize(kept + got);
     if (got == 0) break;

@@ -35,7 +35,7 @@ struct CsvResult {
   CsvError error;  // when !ok
 };
 
-// The stream is read in blocks of 1 MiB, and no further than the first error (without
+// The stream is read in blocks of up to 1 MiB, and no further than the first error (without
 // skip_invalid); a seekable stream's size is used to reserve the samples.
 CsvResult read_calibration_csv(std::istream& in, bool skip_invalid);
 CsvResult read_calibration_csv(std::string_view text, bool skip_invalid);
