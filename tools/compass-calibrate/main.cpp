@@ -2,12 +2,18 @@
 // Usage and formats: docs/calibration.md. Exit status 0 (good/poor), 3 (rejected, JSON still
 // printed), 2 (bad input or usage).
 #include <cerrno>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <malloc.h>
 #include <string>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+
+#include <sys/mman.h>
 
 #include "calib/estimate.hpp"
 #include "calib/units.hpp"
@@ -21,10 +27,36 @@ constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRejected = 3;
 
+// Issue 12 (100k rows in 120 ms): the run touches some 30 MB once (the samples, the estimator's
+// copies of them) and exits, and the first touch of each fresh 4 KiB page was a page fault:
+// 7,500 of them, about 13 ms of 135 ms CPU on the build VM. So: allocations below 32 MiB come
+// from the heap, which is never trimmed and grows 64 MiB at a time, and the heap asks for
+// transparent huge pages (THP "madvise" mode, Debian's default): some 500 faults remain. Only
+// the memory layout changes, not a result; without glibc or THP nothing happens.
+void prefer_a_huge_page_heap() {
+#if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // the largest glibc accepts on 64-bit
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
+  void* const start = sbrk(0);
+  void* volatile grow = std::malloc(1 << 20);  // volatile: an unused malloc/free pair is elided
+  std::free(grow);
+  void* const end = sbrk(0);
+  void* const failed = reinterpret_cast<void*>(-1);
+  if (start == failed || end == failed) return;
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  const std::uintptr_t from =
+      (reinterpret_cast<std::uintptr_t>(start) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto to = reinterpret_cast<std::uintptr_t>(end);
+  if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace cgw::calib;
+  prefer_a_huge_page_heap();
   CLI::App app{
       "Estimate the installation misalignment (alpha, beta) of a compass from a swing: the "
       "carrier turned about its own z axis in one plane while the compass logged its field.\n"
