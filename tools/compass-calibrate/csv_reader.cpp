@@ -61,7 +61,7 @@ constexpr std::array<double, 23> kPow10 = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1
 // The common case of a log, "-12.3456": optional '-', digits, optionally '.' and digits, with a
 // digit on both sides of a '.'. When the digits as an integer w fit in 53 bits and there are at
 // most 22 after the point, w / 10^k is one correctly rounded division of two exact doubles, the
-// very value std::from_chars returns (Clinger's fast path), in about 5 ns where from_chars takes
+// very value std::from_chars returns (Clinger's fast path), in about 6 ns where from_chars takes
 // 13 (compass_calibrate_bench: 5.5 ms of the reader's 21 ms at 100k rows). Reads from p as far
 // as the number goes and returns where it stopped, or nullptr for anything else (exponents, inf,
 // nan, long mantissas, junk), which from_chars then decides, errors included.

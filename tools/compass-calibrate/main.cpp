@@ -29,9 +29,9 @@ constexpr int kExitRejected = 3;
 
 // Issue 12 (100k rows in 120 ms): the run touches some 30 MB once (the samples, the estimator's
 // copies of them) and exits, and the first touch of each fresh 4 KiB page was a page fault:
-// 7,500 of them, about 13 ms of 135 ms CPU on the build VM. So: allocations below 32 MiB come
-// from the heap, which is never trimmed and grows 64 MiB at a time, and the heap asks for
-// transparent huge pages (THP "madvise" mode, Debian's default): some 500 faults remain. Only
+// 7,500 of them, 13 to 23 ms of some 130 ms CPU on the build VM. So allocations below 32 MiB
+// come from the heap, which is never trimmed and grows 64 MiB at a time, and the heap asks for
+// transparent huge pages (THP "madvise" mode, Debian's default): under 900 faults remain. Only
 // the memory layout changes, not a result; without glibc or THP nothing happens.
 void prefer_a_huge_page_heap() {
 #if defined(__GLIBC__) && defined(MADV_HUGEPAGE)
