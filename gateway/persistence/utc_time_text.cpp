@@ -53,7 +53,8 @@ std::optional<system_clock::time_point> parse_utc(std::string_view text) noexcep
   const std::chrono::year_month_day ymd{std::chrono::year{y},
                                         std::chrono::month{static_cast<unsigned>(mo)},
                                         std::chrono::day{static_cast<unsigned>(d)}};
-  if (!ymd.ok() || h > 23 || mi > 59 || s > 59) return std::nullopt;
+  // Years beyond system_clock's int64 nanoseconds (1677-09-21 .. 2262-04-11) would overflow.
+  if (!ymd.ok() || y < 1678 || y > 2261 || h > 23 || mi > 59 || s > 59) return std::nullopt;
   return sys_days{ymd} + std::chrono::hours{h} + std::chrono::minutes{mi} + seconds{s};
 }
 

@@ -1,6 +1,7 @@
 #include "tools/compass-decode/n2k_frame_text.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 
 #include "can/error_frame.hpp"
@@ -114,7 +115,8 @@ Clock::time_point N2kFrameText::time_of(const CandumpRecord& r) {
   double seconds = 0.0;
   const std::string_view ts = r.timestamp;
   const auto [ptr, ec] = std::from_chars(ts.data(), ts.data() + ts.size(), seconds);
-  if (!ts.empty() && ec == std::errc() && ptr == ts.data() + ts.size()) {
+  // |t| < 4e9 s: the time and the difference of two fit in int64 nanoseconds (NaN, inf fail).
+  if (!ts.empty() && ec == std::errc() && ptr == ts.data() + ts.size() && std::abs(seconds) < 4e9) {
     last_ = Clock::time_point(
         std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
   } else {
