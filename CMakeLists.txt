@@ -20,6 +20,16 @@ set(CGW_SANITIZE OFF CACHE STRING
 set_property(CACHE CGW_SANITIZE PROPERTY STRINGS OFF ON undefined)
 option(CGW_BUILD_TESTS "Build the test suite" ON)
 option(CGW_BUILD_BENCHMARKS "Build the Google Benchmark harnesses" ON)
+# libFuzzer targets for every parser and decoder (tests/fuzz, tools/fuzz-all; clang++ only). The
+# whole tree then gets ASan + UBSan and coverage feedback, so the fuzzers see into the libraries.
+option(CGW_FUZZ "Build the libFuzzer targets of tests/fuzz (clang++; implies CGW_SANITIZE=ON)" OFF)
+if(CGW_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CGW_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  set(CGW_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -39,4 +49,8 @@ if(CGW_BUILD_TESTS)
   enable_testing()
   include(CgwTesting)
   add_subdirectory(tests)
+endif()
+
+if(CGW_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
