@@ -49,22 +49,30 @@ std::string signal_rules(const SignalSpec& s) {
       }
     }
   }
+  if (!s.has_not_available) {
+    // No "Not available: raw" phrase: tools read the not-available value from it.
+    return out + " No not-available value: every raw value is a count.";
+  }
   out += " Not available: raw " + std::to_string(s.not_available_raw) + " (" +
          hex_raw(s.not_available_raw) + ").";
   return out;
 }
 
 void append_values(std::string& out, std::uint32_t id, const SignalSpec& s) {
-  out += "VAL_ " + std::to_string(id) + " " + std::string(s.name);
+  std::string entries;
   if (s.value_name != nullptr) {
     const RawRange r = valid_raw_range(s);
     for (std::int64_t raw = r.min; raw <= r.max; ++raw) {
       const std::string_view name = s.value_name(raw);
-      if (!name.empty()) out += " " + std::to_string(raw) + " \"" + std::string(name) + "\"";
+      if (!name.empty()) entries += " " + std::to_string(raw) + " \"" + std::string(name) + "\"";
     }
   }
-  out +=
-      " " + std::to_string(s.not_available_raw) + " \"" + std::string(kNotAvailableName) + "\" ;\n";
+  if (s.has_not_available) {
+    entries +=
+        " " + std::to_string(s.not_available_raw) + " \"" + std::string(kNotAvailableName) + "\"";
+  }
+  if (entries.empty()) return;  // a VAL_ line without values is not valid DBC
+  out += "VAL_ " + std::to_string(id) + " " + std::string(s.name) + entries + " ;\n";
 }
 
 }  // namespace
@@ -139,6 +147,8 @@ std::string dbc_text(const DbcDocument& doc) {
   for (const DbcMessage& m : doc.messages) {
     const std::string id = std::to_string(dbc_message_id(m.can_id));
     for (const SignalSpec& s : m.signals) {
+      // A counter without a not-available value starts at the attribute's default, 0.
+      if (!s.has_not_available) continue;
       out += "BA_ \"GenSigStartValue\" SG_ " + id + " " + std::string(s.name) + " " +
              std::to_string(s.not_available_raw) + ";\n";
     }

@@ -8,8 +8,10 @@
 // ends with its range, out-of-range rule and not-available raw value); GenMsgCycleTime (and
 // GenMsgCycleTimeFast) per message; VFrameFormat; GenSigStartValue = the not-available raw value
 // (what a receiver should assume before the first frame); VAL_ tables from the wire enums, plus
-// the not-available raw value named "NotAvailable" on every signal. Signals are little-endian
-// (Intel, @1); physical values are in each signal's unit.
+// the not-available raw value named "NotAvailable" on every signal that has one. (A cumulative
+// counter has none: its comment says so, it has no NotAvailable entry and starts at the
+// GenSigStartValue default, 0.) Signals are little-endian (Intel, @1); physical values are in
+// each signal's unit.
 #pragma once
 
 #include <cstdint>

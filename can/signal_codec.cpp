@@ -35,8 +35,12 @@ RawRange valid_raw_range(const SignalSpec& s) noexcept {
           std::llround((s.maximum - s.offset) / s.scale)};
 }
 
+std::int64_t missing_raw(const SignalSpec& s) noexcept {
+  return s.has_not_available ? s.not_available_raw : valid_raw_range(s).min;
+}
+
 std::int64_t to_raw(const SignalSpec& s, std::optional<double> physical) noexcept {
-  if (!physical || !std::isfinite(*physical)) return s.not_available_raw;
+  if (!physical || !std::isfinite(*physical)) return missing_raw(s);
   const RawRange r = valid_raw_range(s);
   const Steps st = steps_of(s, *physical, r);
 
@@ -56,11 +60,13 @@ std::int64_t to_raw(const SignalSpec& s, std::optional<double> physical) noexcep
   }
   if (raw >= r.min && raw <= r.max) return raw;
   if (s.out_of_range == OutOfRange::saturate) return raw < r.min ? r.min : r.max;
-  return s.not_available_raw;
+  return missing_raw(s);
 }
 
 SignalValue interpret(const SignalSpec& s, std::int64_t raw) noexcept {
-  if (raw == s.not_available_raw) return {SignalStatus::not_available, raw, 0.0};
+  if (s.has_not_available && raw == s.not_available_raw) {
+    return {SignalStatus::not_available, raw, 0.0};
+  }
   const RawRange r = valid_raw_range(s);
   if (raw < r.min || raw > r.max) return {SignalStatus::out_of_range, raw, 0.0};
   return {SignalStatus::valid, raw, s.offset + static_cast<double>(raw) * s.scale};
@@ -93,7 +99,7 @@ can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
   std::uint64_t payload = ~std::uint64_t{0};  // unused bits are sent as 1s
   for (std::size_t i = 0; i < m.signals.size(); ++i) {
     const SignalSpec& s = m.signals[i];
-    payload = insert_raw(payload, s, i < raw.size() ? raw[i] : s.not_available_raw);
+    payload = insert_raw(payload, s, i < raw.size() ? raw[i] : missing_raw(s));
   }
   can_frame f{};
   f.can_id = can_id(m.kind, ids);

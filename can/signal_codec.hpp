@@ -22,8 +22,12 @@ struct RawRange {
 };
 RawRange valid_raw_range(const SignalSpec& s) noexcept;
 
+// The raw value sent for a missing value: s.not_available_raw, or the minimum for a signal that
+// has no not-available value (s.has_not_available false: a cumulative counter).
+std::int64_t missing_raw(const SignalSpec& s) noexcept;
+
 // The raw value to send for `physical`: nullopt, NaN/inf and (per s.out_of_range) values outside
-// [minimum, maximum] give s.not_available_raw; otherwise the nearest raw step.
+// [minimum, maximum] give missing_raw(s); otherwise the nearest raw step.
 std::int64_t to_raw(const SignalSpec& s, std::optional<double> physical) noexcept;
 
 enum class SignalStatus : std::uint8_t {
@@ -50,7 +54,7 @@ std::int64_t extract_raw(std::uint64_t payload, const SignalSpec& s) noexcept;  
 std::uint64_t insert_raw(std::uint64_t payload, const SignalSpec& s, std::int64_t raw) noexcept;
 
 // A whole message from raw values in catalog signal order (missing trailing values are
-// not-available; unused bits are 1s).
+// missing_raw; unused bits are 1s).
 can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
                      std::span<const std::int64_t> raw) noexcept;
 

@@ -34,6 +34,12 @@ struct SignalSpec {
   double maximum = 0.0;
   std::string_view unit{};
   std::int64_t not_available_raw = 0;
+  // False for the cumulative wrapping counters, whose every raw value is a count: stealing the
+  // top value for "not available" would make the wrap skip it and a receiver's modulo-2^n
+  // difference wrong. Such a signal always carries a value (its typed field is no optional);
+  // not_available_raw is then unused, and a missing value in the generic codec encodes as the
+  // minimum (see missing_raw in can/signal_codec.hpp).
+  bool has_not_available = true;
   OutOfRange out_of_range = OutOfRange::not_available;
   ValueNameFn value_name = nullptr;  // enumerations only
   std::string_view comment{};        // what it means; the writer appends range and NA rules

@@ -46,14 +46,21 @@ TEST(SignalCodec, EverySignalRoundTripsAtLimitsMiddleAndNotAvailable) {
         ASSERT_EQ(d.count, m.signals.size());
         for (std::size_t j = 0; j < d.count; ++j) {
           if (j == i) continue;
-          EXPECT_EQ(d.values[j].status, SignalStatus::not_available) << m.signals[j].name;
+          // A cumulative counter has no not-available value: a missing one is its minimum.
+          EXPECT_EQ(d.values[j].status, m.signals[j].has_not_available ? SignalStatus::not_available
+                                                                       : SignalStatus::valid)
+              << m.signals[j].name;
+          EXPECT_EQ(d.values[j].raw, missing_raw(m.signals[j])) << m.signals[j].name;
         }
         if (v) {
           ASSERT_EQ(d.values[i].status, SignalStatus::valid);
           EXPECT_NEAR(d.values[i].physical, *v, s.scale * 1e-6);
-        } else {
+        } else if (s.has_not_available) {
           EXPECT_EQ(d.values[i].status, SignalStatus::not_available);
           EXPECT_EQ(d.values[i].raw, s.not_available_raw);
+        } else {
+          EXPECT_EQ(d.values[i].status, SignalStatus::valid);
+          EXPECT_EQ(d.values[i].raw, valid_raw_range(s).min);
         }
       }
     }
@@ -172,6 +179,28 @@ TEST(SignalCodec, LayoutCheckRejectsRemoteErrorAndShortFrames) {
   EXPECT_FALSE(has_layout_of(m, f));
   f.can_id = (f.can_id & ~CAN_RTR_FLAG) | CAN_ERR_FLAG;
   EXPECT_FALSE(has_layout_of(m, f));
+}
+
+// A cumulative counter (has_not_available false) uses every raw value: the top one is a count,
+// the value after it wraps to 0, and a missing or non-finite value is the minimum (no stolen
+// value for a receiver's modulo difference to trip over).
+TEST(SignalCodec, ASignalWithoutANotAvailableValueWrapsThroughEveryRawValue) {
+  const SignalSpec s{.name = "Count",
+                     .length = 16,
+                     .minimum = 0.0,
+                     .maximum = 65535.0,
+                     .has_not_available = false,
+                     .out_of_range = OutOfRange::wrap,
+                     .comment = "test"};
+  EXPECT_EQ(to_raw(s, 65535.0), 65535);
+  EXPECT_EQ(to_raw(s, 65536.0), 0);
+  EXPECT_EQ(to_raw(s, 65536.0 * 3 + 7), 7);
+  EXPECT_EQ(to_raw(s, std::nullopt), 0);
+  EXPECT_EQ(to_raw(s, std::numeric_limits<double>::quiet_NaN()), 0);
+  EXPECT_EQ(missing_raw(s), 0);
+  EXPECT_EQ(interpret(s, 65535).status, SignalStatus::valid);
+  EXPECT_EQ(interpret(s, 0).status, SignalStatus::valid);  // not_available_raw (0) is unused
+  EXPECT_DOUBLE_EQ(interpret(s, 65535).physical, 65535.0);
 }
 
 }  // namespace
