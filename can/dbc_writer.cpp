@@ -161,23 +161,34 @@ std::string dbc_text(const DbcDocument& doc) {
   return out;
 }
 
-std::string dbc_text(const IdScheme& ids) {
+std::string dbc_text(const IdScheme& ids, std::uint8_t tool_address) {
   DbcDocument doc;
   doc.version = "compass-gateway native protocol " + std::string(kProtocolVersion);
   doc.nodes = {{kGatewayNode, "The compass gateway (compass-gateway daemon)."},
                {kToolNode, "A service tool or controller that commands calibrations."}};
-  char scheme[160];
-  std::snprintf(scheme, sizeof scheme,
-                "%s identifiers, base 0x%X, node id %u: id = base + slot * 0x%X + node.",
-                ids.extended ? "Extended (29-bit)" : "Standard (11-bit)", ids.base_id,
-                static_cast<unsigned>(ids.node_id), ids.extended ? 0x100u : 0x10u);
+  char scheme[400];
+  if (ids.extended) {
+    std::snprintf(scheme, sizeof scheme,
+                  "Extended (29-bit) identifiers, base 0x%X, node id %u: id = base + slot * "
+                  "0x100 + node (J1939 Proprietary B, source address = node), except "
+                  "GatewayCommand and GatewayCommandAck, addressed on J1939 Proprietary A (PGN "
+                  "61184 = 0xEF00) between the node and the service tool, here at address %u: "
+                  "the gateway takes commands from any source address and acks to the sender.",
+                  ids.base_id, static_cast<unsigned>(ids.node_id),
+                  static_cast<unsigned>(tool_address));
+  } else {
+    std::snprintf(scheme, sizeof scheme,
+                  "Standard (11-bit) identifiers, base 0x%X, node id %u: id = base + slot * "
+                  "0x10 + node.",
+                  ids.base_id, static_cast<unsigned>(ids.node_id));
+  }
   doc.comment =
       "compass-gateway native CAN protocol, generated from the C++ message catalog "
       "(can/message_catalog.hpp) by compass-decode --print-dbc; do not edit. " +
       std::string(scheme) + " Multi-byte signals are little-endian; unused bits are 1.";
   doc.extended_by_default = false;
   for (const MessageSpec& m : kMessageCatalog) {
-    doc.messages.push_back({.can_id = can_id(m.kind, ids),
+    doc.messages.push_back({.can_id = can_id(m.kind, ids, tool_address),
                             .name = m.name,
                             .dlc = m.dlc,
                             .transmitter = sender_node(m.sender),

@@ -27,8 +27,9 @@
 
 namespace cgw::can {
 
-// The native protocol's DBC (nodes CompassGateway and ServiceTool).
-std::string dbc_text(const IdScheme& ids);
+// The native protocol's DBC (nodes CompassGateway and ServiceTool). 29-bit IDs: the command pair
+// between the node and the tool at `tool_address` (a DBC matches whole identifiers).
+std::string dbc_text(const IdScheme& ids, std::uint8_t tool_address = kDefaultToolAddress);
 
 // The DBC's identifier of a frame ID: CAN_EFF_FLAG stays as bit 31 (the DBC convention).
 std::uint32_t dbc_message_id(canid_t id) noexcept;

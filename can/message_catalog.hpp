@@ -8,7 +8,9 @@
 // because DBC files are Latin-1). CompassField is in the body (carrier) frame after the
 // installation compensation m_b = M(alpha, beta)^T m_s; CompassFieldRaw is the sensor frame m_s.
 // Every signal has a not-available raw value (J1939 style: all ones, or the largest positive value
-// of a signed signal), sent when the datum is missing or stale; documented per signal in CM_.
+// of a signed signal), sent when the datum is missing or stale; documented per signal in CM_ --
+// except the cumulative wrapping counters of GatewayCounters and GatewayDrops, whose every raw
+// value is a count (SignalSpec::has_not_available).
 #pragma once
 
 #include <array>
@@ -21,7 +23,11 @@
 namespace cgw::can {
 
 // Bumped when the wire format changes incompatibly; written into the DBC's VERSION line.
-inline constexpr std::string_view kProtocolVersion = "1";
+// 2: the 29-bit GatewayCommand/GatewayCommandAck moved from Proprietary B (PGN 0xFF43/0xFF44, the
+// gateway's own address as source) to addressed Proprietary A (0xEF00, the tool's address), and a
+// base covers 16 slots (alignment 0x100 / 0x1000 instead of 0x80 / 0x800); GatewayCounters and
+// GatewayDrops were added.
+inline constexpr std::string_view kProtocolVersion = "2";
 
 namespace catalog_detail {
 
@@ -83,6 +89,20 @@ constexpr SignalSpec count_signal(std::string_view name, std::uint8_t start, std
           .unit = unit,
           .not_available_raw = static_cast<std::int64_t>((std::uint64_t{1} << length) - 1u),
           .out_of_range = OutOfRange::saturate,
+          .comment = comment};
+}
+
+// A cumulative count since start-up, wrapping modulo 2^length: every raw value is a count, so
+// there is no not-available value (a receiver differences two frames modulo 2^length).
+constexpr SignalSpec cumulative_signal(std::string_view name, std::uint8_t start,
+                                       std::uint8_t length, std::string_view comment) {
+  return {.name = name,
+          .start_bit = start,
+          .length = length,
+          .minimum = 0.0,
+          .maximum = static_cast<double>((std::uint64_t{1} << length) - 1u),
+          .has_not_available = false,
+          .out_of_range = OutOfRange::wrap,
           .comment = comment};
 }
 
@@ -320,6 +340,31 @@ inline constexpr std::array kGatewayHealthSignals{
                  "GatewayHealth."),
 };
 
+// Cumulative since start-up, so no count is lost between frames and none saturates (GatewayHealth
+// counts per period and saturates at 254: it cannot report 20,000 lines/s).
+inline constexpr std::array kGatewayCountersSignals{
+    cumulative_signal("SerialLinesAccepted", 0, 32, "Serial lines accepted since start-up."),
+    cumulative_signal("SerialLinesRejected", 32, 32,
+                      "Serial lines rejected (checksum, syntax, range) since start-up."),
+};
+
+// 16 bits are enough: a bus carries fewer than 10,000 frames/s, so the difference of two frames
+// one second apart, taken modulo 2^16, is exact.
+inline constexpr std::array kGatewayDropsSignals{
+    cumulative_signal("CanRxDroppedKernel", 0, 16,
+                      "CAN frames the kernel dropped from the gateway's full receive queue "
+                      "(SO_RXQ_OVFL) since start-up."),
+    cumulative_signal("CommandsDroppedBudget", 16, 16,
+                      "Command and request frames dropped unanswered because their sender "
+                      "exceeded its per-source budget, since start-up."),
+    cumulative_signal("CanFramesDropped", 32, 16,
+                      "CAN frames not sent (superseded in the send queue, evicted, refused or "
+                      "failed) since start-up."),
+    cumulative_signal("CommandsRejected", 48, 16,
+                      "GatewayCommand frames answered with a Result other than Ok since "
+                      "start-up."),
+};
+
 }  // namespace catalog_detail
 
 // The catalog, indexed by MessageKind.
@@ -344,12 +389,14 @@ inline constexpr std::array<MessageSpec, kMessageKindCount> kMessageCatalog{{
     {.kind = MessageKind::gateway_command,
      .name = "GatewayCommand",
      .sender = Sender::service_tool,
-     .comment = "Command to the gateway whose node id is in the identifier; every frame is "
+     .comment = "Command to the gateway whose node id is in the identifier (29-bit: its "
+                "destination address; the source is the sender's own address); every frame is "
                 "answered by one GatewayCommandAck.",
      .signals = catalog_detail::kGatewayCommandSignals},
     {.kind = MessageKind::gateway_command_ack,
      .name = "GatewayCommandAck",
-     .comment = "Answer to every GatewayCommand frame addressed to this node.",
+     .comment = "Answer to every GatewayCommand frame addressed to this node (29-bit: "
+                "addressed to the command's sender).",
      .signals = catalog_detail::kGatewayCommandAckSignals},
     {.kind = MessageKind::calibration_status,
      .name = "CalibrationStatus",
@@ -366,8 +413,21 @@ inline constexpr std::array<MessageSpec, kMessageKindCount> kMessageCatalog{{
     {.kind = MessageKind::gateway_health,
      .name = "GatewayHealth",
      .cycle_time_ms = 1000,
-     .comment = "Gateway health, once a second.",
+     .comment = "Gateway health, once a second. Its counts are per period and saturate; "
+                "GatewayCounters and GatewayDrops carry cumulative ones.",
      .signals = catalog_detail::kGatewayHealthSignals},
+    {.kind = MessageKind::gateway_counters,
+     .name = "GatewayCounters",
+     .cycle_time_ms = 1000,
+     .comment = "Cumulative serial line counts since start-up, once a second; they wrap modulo "
+                "2^32: the count between two frames is their difference modulo 2^32.",
+     .signals = catalog_detail::kGatewayCountersSignals},
+    {.kind = MessageKind::gateway_drops,
+     .name = "GatewayDrops",
+     .cycle_time_ms = 1000,
+     .comment = "Cumulative counts of frames lost or refused since start-up, once a second; they "
+                "wrap modulo 2^16: the count between two frames is their difference modulo 2^16.",
+     .signals = catalog_detail::kGatewayDropsSignals},
 }};
 
 constexpr const MessageSpec& message_spec(MessageKind kind) noexcept {

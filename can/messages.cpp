@@ -25,7 +25,7 @@ class FrameBuilder {
  public:
   FrameBuilder() noexcept {
     for (std::size_t i = 0; i < spec().signals.size(); ++i) {
-      raw_[i] = spec().signals[i].not_available_raw;
+      raw_[i] = missing_raw(spec().signals[i]);
     }
   }
   FrameBuilder& set(std::size_t index, std::optional<double> physical) noexcept {
@@ -80,6 +80,13 @@ bool is_ours(MessageKind kind, const can_frame& f, const IdScheme& ids) noexcept
   const auto id = identify(f.can_id, ids);
   return id && id->kind == kind && id->node_id == ids.node_id &&
          has_layout_of(message_spec(kind), f);
+}
+
+// `f` (message K) with the identifier of the 29-bit command pair's peer `peer`.
+template <MessageKind K>
+can_frame with_peer(can_frame f, const IdScheme& ids, std::uint8_t peer) noexcept {
+  f.can_id = can_id(K, ids, peer);
+  return f;
 }
 
 // ---- CompassHeading ---------------------------------------------------------------------------
@@ -141,6 +148,16 @@ constexpr std::size_t kHltLinesRejected = signal_index(kHealth, "SerialLinesReje
 constexpr std::size_t kHltFramesDropped = signal_index(kHealth, "CanFramesDropped");
 constexpr std::size_t kHltCommandsRejected = signal_index(kHealth, "CommandsRejected");
 
+// ---- GatewayCounters / GatewayDrops -----------------------------------------------------------
+constexpr auto kCounters = MessageKind::gateway_counters;
+constexpr std::size_t kCntLinesAccepted = signal_index(kCounters, "SerialLinesAccepted");
+constexpr std::size_t kCntLinesRejected = signal_index(kCounters, "SerialLinesRejected");
+constexpr auto kDrops = MessageKind::gateway_drops;
+constexpr std::size_t kDrpRxKernel = signal_index(kDrops, "CanRxDroppedKernel");
+constexpr std::size_t kDrpBudget = signal_index(kDrops, "CommandsDroppedBudget");
+constexpr std::size_t kDrpFramesDropped = signal_index(kDrops, "CanFramesDropped");
+constexpr std::size_t kDrpCommandsRejected = signal_index(kDrops, "CommandsRejected");
+
 }  // namespace
 
 can_frame encode(const CompassHeadingMsg& m, const IdScheme& ids) noexcept {
@@ -174,20 +191,22 @@ can_frame encode(const CompassFieldRawMsg& m, const IdScheme& ids) noexcept {
       .build(ids);
 }
 
-can_frame encode(const GatewayCommandMsg& m, const IdScheme& ids) noexcept {
-  return FrameBuilder<kCommand>()
-      .set(kCmdOpcode, as_physical(m.opcode))
-      .set(kCmdSequence, as_physical(m.sequence))
-      .set(kCmdArgument, as_physical(m.argument))
-      .build(ids);
+can_frame encode(const GatewayCommandMsg& m, const IdScheme& ids, std::uint8_t sender) noexcept {
+  return with_peer<kCommand>(FrameBuilder<kCommand>()
+                                 .set(kCmdOpcode, as_physical(m.opcode))
+                                 .set(kCmdSequence, as_physical(m.sequence))
+                                 .set(kCmdArgument, as_physical(m.argument))
+                                 .build(ids),
+                             ids, sender);
 }
 
-can_frame encode(const GatewayCommandAckMsg& m, const IdScheme& ids) noexcept {
-  return FrameBuilder<kAck>()
-      .set(kAckOpcode, as_physical(m.opcode))
-      .set(kAckSequence, as_physical(m.sequence))
-      .set(kAckResult, as_physical(m.result))
-      .build(ids);
+can_frame encode(const GatewayCommandAckMsg& m, const IdScheme& ids, std::uint8_t to) noexcept {
+  return with_peer<kAck>(FrameBuilder<kAck>()
+                             .set(kAckOpcode, as_physical(m.opcode))
+                             .set(kAckSequence, as_physical(m.sequence))
+                             .set(kAckResult, as_physical(m.result))
+                             .build(ids),
+                         ids, to);
 }
 
 can_frame encode(const CalibrationStatusMsg& m, const IdScheme& ids) noexcept {
@@ -221,6 +240,22 @@ can_frame encode(const GatewayHealthMsg& m, const IdScheme& ids) noexcept {
       .set(kHltFramesDropped, as_physical(m.can_frames_dropped))
       .set(kHltCommandsRejected, as_physical(m.commands_rejected))
       .set(kHltCalibrationFile, as_physical(m.calibration_file))
+      .build(ids);
+}
+
+can_frame encode(const GatewayCountersMsg& m, const IdScheme& ids) noexcept {
+  return FrameBuilder<kCounters>()
+      .set(kCntLinesAccepted, m.serial_lines_accepted)
+      .set(kCntLinesRejected, m.serial_lines_rejected)
+      .build(ids);
+}
+
+can_frame encode(const GatewayDropsMsg& m, const IdScheme& ids) noexcept {
+  return FrameBuilder<kDrops>()
+      .set(kDrpRxKernel, m.can_rx_dropped_kernel)
+      .set(kDrpBudget, m.commands_dropped_budget)
+      .set(kDrpFramesDropped, m.can_frames_dropped)
+      .set(kDrpCommandsRejected, m.commands_rejected)
       .build(ids);
 }
 
@@ -312,12 +347,33 @@ std::optional<GatewayHealthMsg> decode(const can_frame& f, const IdScheme& ids) 
       .calibration_file = r.enumeration<CalibrationFileState>(kHltCalibrationFile)};
 }
 
+template <>
+std::optional<GatewayCountersMsg> decode(const can_frame& f, const IdScheme& ids) noexcept {
+  if (!is_ours(kCounters, f, ids)) return std::nullopt;
+  const FrameReader<kCounters> r(f);
+  return GatewayCountersMsg{
+      .serial_lines_accepted = static_cast<std::uint32_t>(r.raw(kCntLinesAccepted)),
+      .serial_lines_rejected = static_cast<std::uint32_t>(r.raw(kCntLinesRejected))};
+}
+
+template <>
+std::optional<GatewayDropsMsg> decode(const can_frame& f, const IdScheme& ids) noexcept {
+  if (!is_ours(kDrops, f, ids)) return std::nullopt;
+  const FrameReader<kDrops> r(f);
+  return GatewayDropsMsg{
+      .can_rx_dropped_kernel = static_cast<std::uint16_t>(r.raw(kDrpRxKernel)),
+      .commands_dropped_budget = static_cast<std::uint16_t>(r.raw(kDrpBudget)),
+      .can_frames_dropped = static_cast<std::uint16_t>(r.raw(kDrpFramesDropped)),
+      .commands_rejected = static_cast<std::uint16_t>(r.raw(kDrpCommandsRejected))};
+}
+
 CommandDecode decode_gateway_command(const can_frame& f, const IdScheme& ids) noexcept {
   CommandDecode out;
   if ((f.can_id & CAN_ERR_FLAG) != 0) return out;
   const bool remote = (f.can_id & CAN_RTR_FLAG) != 0;
   const auto id = identify(f.can_id & ~CAN_RTR_FLAG, ids);
   if (!id || id->kind != kCommand || id->node_id != ids.node_id) return out;
+  out.sender = id->peer;
   if (remote) {
     out.status = CommandFrameStatus::remote_frame;
     return out;

@@ -110,17 +110,44 @@ struct GatewayHealthMsg {
   friend bool operator==(const GatewayHealthMsg&, const GatewayHealthMsg&) = default;
 };
 
-// Encoders: the frame to send, ID from `ids` (node ids.node_id).
+// Cumulative since start-up, wrapping modulo 2^32 (the gateway reduces its 64-bit counts): a
+// receiver takes the difference of two frames modulo 2^32. No not-available value.
+struct GatewayCountersMsg {
+  std::uint32_t serial_lines_accepted = 0;
+  std::uint32_t serial_lines_rejected = 0;
+
+  friend bool operator==(const GatewayCountersMsg&, const GatewayCountersMsg&) = default;
+};
+
+// Cumulative since start-up, wrapping modulo 2^16; differences of frames one second apart are
+// exact (fewer than 2^16 frames a second on any CAN bus). No not-available value.
+struct GatewayDropsMsg {
+  std::uint16_t can_rx_dropped_kernel = 0;    // the kernel's receive queue overflowed
+  std::uint16_t commands_dropped_budget = 0;  // a sender exceeded its per-source budget
+  std::uint16_t can_frames_dropped = 0;       // frames we did not send
+  std::uint16_t commands_rejected = 0;        // answered with a Result other than Ok
+
+  friend bool operator==(const GatewayDropsMsg&, const GatewayDropsMsg&) = default;
+};
+
+// Encoders: the frame to send, ID from `ids` (node ids.node_id). The 29-bit command pair is
+// addressed (can/id_scheme.hpp): a command from `sender`, an ack to `to`, the sender of the
+// command it answers (both ignored with 11-bit IDs).
 can_frame encode(const CompassHeadingMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const CompassFieldMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const CompassFieldRawMsg& m, const IdScheme& ids) noexcept;
-can_frame encode(const GatewayCommandMsg& m, const IdScheme& ids) noexcept;
-can_frame encode(const GatewayCommandAckMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const GatewayCommandMsg& m, const IdScheme& ids,
+                 std::uint8_t sender = kDefaultToolAddress) noexcept;
+can_frame encode(const GatewayCommandAckMsg& m, const IdScheme& ids,
+                 std::uint8_t to = kDefaultToolAddress) noexcept;
 can_frame encode(const CalibrationStatusMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const CalibrationResultMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const GatewayHealthMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const GatewayCountersMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const GatewayDropsMsg& m, const IdScheme& ids) noexcept;
 
-// Decoders: nullopt unless `f` is message M of node ids.node_id with its exact layout.
+// Decoders: nullopt unless `f` is message M of node ids.node_id with its exact layout (29-bit
+// command pair: from or to any peer).
 template <class M>
 std::optional<M> decode(const can_frame& f, const IdScheme& ids) noexcept;
 
@@ -140,6 +167,10 @@ template <>
 std::optional<CalibrationResultMsg> decode(const can_frame&, const IdScheme&) noexcept;
 template <>
 std::optional<GatewayHealthMsg> decode(const can_frame&, const IdScheme&) noexcept;
+template <>
+std::optional<GatewayCountersMsg> decode(const can_frame&, const IdScheme&) noexcept;
+template <>
+std::optional<GatewayDropsMsg> decode(const can_frame&, const IdScheme&) noexcept;
 
 // The gateway's view of a received frame: is it a command for us, and is it well formed? Every
 // outcome except not_a_command must be answered with a GatewayCommandAck (Malformed for the
@@ -154,6 +185,9 @@ enum class CommandFrameStatus : std::uint8_t {
 struct CommandDecode {
   CommandFrameStatus status = CommandFrameStatus::not_a_command;
   GatewayCommandMsg command;  // when malformed: the fields the frame did carry, else nullopt
+  // 29-bit: the sender's source address, which the ack goes back to; 11-bit: none (the ID
+  // carries no sender).
+  std::optional<std::uint8_t> sender;
 
   bool is_command() const noexcept { return status != CommandFrameStatus::not_a_command; }
   bool malformed() const noexcept { return is_command() && status != CommandFrameStatus::ok; }

@@ -54,7 +54,8 @@ std::int64_t extract_raw(std::uint64_t payload, const SignalSpec& s) noexcept;  
 std::uint64_t insert_raw(std::uint64_t payload, const SignalSpec& s, std::int64_t raw) noexcept;
 
 // A whole message from raw values in catalog signal order (missing trailing values are
-// missing_raw; unused bits are 1s).
+// missing_raw; unused bits are 1s). The ID is can_id(m.kind, ids): the 29-bit command pair
+// between the node and kDefaultToolAddress (can/id_scheme.hpp).
 can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
                      std::span<const std::int64_t> raw) noexcept;
 

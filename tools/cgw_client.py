@@ -2,6 +2,11 @@
 SocketCAN (python-can) and decodes every frame with the SHIPPED DBC through a third-party DBC
 library (canmatrix), so what it reports is what any DBC-based tool on the bus would see.
 
+The DBC is one of node 0 (the shipped one, or `compass-decode --print-dbc --extended` for 29-bit
+identifiers); the client moves its identifiers to `node_id`. With 29-bit identifiers the command
+pair is addressed (J1939 Proprietary A, PGN 0xEF00): the client sends GatewayCommand from its own
+`source_address` to the node and takes only the GatewayCommandAcks addressed back to it.
+
 Run with Debian's interpreter (/usr/bin/python3), which has python3-can and python3-canmatrix.
 """
 
@@ -19,6 +24,9 @@ with contextlib.redirect_stderr(io.StringIO()):  # canmatrix lists its optional 
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_DBC = os.path.join(HERE, "..", "dbc", "compass_gateway.dbc")
+
+# The service tool's address in a 29-bit DBC (can/id_scheme.hpp kDefaultToolAddress).
+DBC_TOOL_ADDRESS = 249
 
 OPCODES = {
     "StartCalibration": 1,
@@ -48,15 +56,31 @@ class Decoded:
         return f"{self.name}({self.values})"
 
 
+def node_frame_id(frame, node_id, source_address=DBC_TOOL_ADDRESS):
+    """The identifier of a node-0 DBC frame for gateway `node_id` (and, for the addressed 29-bit
+    pair, the tool at `source_address`)."""
+    ident = frame.arbitration_id.id
+    if not frame.arbitration_id.extended or ((ident >> 16) & 0xFF) >= 240:
+        return ident + node_id  # standard, or J1939 PDU2 (broadcast): the node is in the low bits
+    # PDU1, addressed: destination in bits 15..8, source in 7..0.
+    high = ident & ~0xFFFF
+    if "ServiceTool" in frame.transmitters:
+        return high | (node_id << 8) | source_address  # GatewayCommand: tool -> node
+    return high | (source_address << 8) | node_id  # GatewayCommandAck: node -> tool
+
+
 class GatewayClient:
-    def __init__(self, channel="vcan0", dbc_path=DEFAULT_DBC, node_id=0):
+    def __init__(self, channel="vcan0", dbc_path=DEFAULT_DBC, node_id=0,
+                 source_address=DBC_TOOL_ADDRESS):
         with contextlib.redirect_stderr(io.StringIO()):
             self.db = canmatrix.formats.loadp_flat(dbc_path)
         self.node_id = node_id
+        self.source_address = source_address  # 29-bit identifiers only
         self.bus = can.Bus(interface="socketcan", channel=channel, receive_own_messages=False)
         self.frames = {}
         for f in self.db.frames:
-            self.frames[(f.arbitration_id.id + node_id, f.arbitration_id.extended)] = f
+            ident = node_frame_id(f, node_id, source_address)
+            self.frames[(ident, f.arbitration_id.extended)] = f
         self._na = {}  # (message, signal) -> raw not-available value, from the DBC comments
         for f in self.db.frames:
             for s in f.signals:
@@ -117,7 +141,7 @@ class GatewayClient:
 
     def send_raw(self, data, dlc=None, remote=False):
         f = self.frame("GatewayCommand")
-        can_id = f.arbitration_id.id + self.node_id
+        can_id = node_frame_id(f, self.node_id, self.source_address)
         msg = can.Message(arbitration_id=can_id, is_extended_id=f.arbitration_id.extended,
                           data=b"" if remote else bytes(data), is_remote_frame=remote,
                           dlc=dlc if dlc is not None else (0 if remote else len(data)))

@@ -43,10 +43,12 @@ enum class J1939MessageKind : std::uint8_t {
   calibration_status,
   calibration_result,
   gateway_health,
+  gateway_counters,
+  gateway_drops,
   gateway_command,
   gateway_command_ack,
 };
-inline constexpr std::size_t kJ1939MessageKindCount = 10;
+inline constexpr std::size_t kJ1939MessageKindCount = 12;
 
 // Who a message goes to: everyone (PDU2), the gateway (PDU1, from the service tool) or the
 // service tool (PDU1, the gateway's answer to the sender of a command).
@@ -236,6 +238,26 @@ inline constexpr std::array<J1939MessageSpec, kJ1939MessageKindCount> kJ1939Cata
      .signals = message_spec(MessageKind::gateway_health).signals,
      .spns = j1939_catalog_detail::kNoSpns<MessageKind::gateway_health>,
      .native = MessageKind::gateway_health},
+    {.kind = J1939MessageKind::gateway_counters,
+     .name = "GatewayCounters",
+     .pgn = kPgnGatewayCounters,
+     .priority = 6,
+     .cycle_time_ms = message_spec(MessageKind::gateway_counters).cycle_time_ms,
+     .comment = "Proprietary B PGN 65352 (0xFF48): the native GatewayCounters, cumulative serial "
+                "line counts wrapping modulo 2^32, once a second.",
+     .signals = message_spec(MessageKind::gateway_counters).signals,
+     .spns = j1939_catalog_detail::kNoSpns<MessageKind::gateway_counters>,
+     .native = MessageKind::gateway_counters},
+    {.kind = J1939MessageKind::gateway_drops,
+     .name = "GatewayDrops",
+     .pgn = kPgnGatewayDrops,
+     .priority = 6,
+     .cycle_time_ms = message_spec(MessageKind::gateway_drops).cycle_time_ms,
+     .comment = "Proprietary B PGN 65353 (0xFF49): the native GatewayDrops, cumulative counts of "
+                "lost or refused frames wrapping modulo 2^16, once a second.",
+     .signals = message_spec(MessageKind::gateway_drops).signals,
+     .spns = j1939_catalog_detail::kNoSpns<MessageKind::gateway_drops>,
+     .native = MessageKind::gateway_drops},
     {.kind = J1939MessageKind::gateway_command,
      .name = "GatewayCommand",
      .pgn = kPgnProprietaryA,

@@ -15,6 +15,7 @@
 
 #include <linux/can.h>
 
+#include "can/id_scheme.hpp"
 #include "can/j1939/j1939_message.hpp"
 
 namespace cgw::can::j1939 {
@@ -32,7 +33,7 @@ struct J1939Id {
 // self-configurable range 128..247) unless configured otherwise; the service tool of the DBC is
 // at 249 (0xF9, "off-board diagnostic-service tool #1" in J1939's preferred addresses).
 inline constexpr std::uint8_t kDefaultGatewayAddress = 128;
-inline constexpr std::uint8_t kDefaultToolAddress = 249;
+using can::kDefaultToolAddress;  // the native protocol's (can/id_scheme.hpp): one name for both
 inline constexpr std::uint8_t kMaxNodeAddress = 253;
 
 // PF < 240: the PGN is addressed (PDU1).
@@ -64,13 +65,16 @@ inline constexpr std::uint32_t kPgnProprietaryBFirst = 65280;       // 0xFF00, b
 inline constexpr std::uint32_t kPgnProprietaryBLast = 65535;        // 0xFFFF
 
 // The native messages on Proprietary B: 0xFF40 + the native slot (can/id_scheme.hpp), the same
-// PGNs as the native protocol's extended identifiers (0x18FF40nn..), so both agree on them.
+// PGNs as the native protocol's extended identifiers (0x18FF40nn..), so both agree on them. (The
+// command pair is on Proprietary A 61184 in both.)
 inline constexpr std::uint32_t kPgnCompassHeading = 0xFF40;     // 65344
 inline constexpr std::uint32_t kPgnCompassField = 0xFF41;       // 65345
 inline constexpr std::uint32_t kPgnCompassFieldRaw = 0xFF42;    // 65346
 inline constexpr std::uint32_t kPgnCalibrationStatus = 0xFF45;  // 65349
 inline constexpr std::uint32_t kPgnCalibrationResult = 0xFF46;  // 65350
 inline constexpr std::uint32_t kPgnGatewayHealth = 0xFF47;      // 65351
+inline constexpr std::uint32_t kPgnGatewayCounters = 0xFF48;    // 65352
+inline constexpr std::uint32_t kPgnGatewayDrops = 0xFF49;       // 65353
 
 constexpr bool is_proprietary_b(std::uint32_t pgn) noexcept {
   return pgn >= kPgnProprietaryBFirst && pgn <= kPgnProprietaryBLast;

@@ -8,7 +8,8 @@
 namespace cgw::can::j1939 {
 namespace {
 
-// The native codec works on frames; any scheme will do, the payload does not depend on it.
+// The native codec works on frames; any scheme will do, the payload does not depend on it (the
+// 29-bit command pair of node 0 with the default tool address decodes as the pair of node 0).
 constexpr IdScheme kScheme = default_scheme(true, 0);
 
 std::array<std::uint8_t, 8> data_of(const can_frame& f) noexcept {
@@ -55,6 +56,12 @@ std::array<std::uint8_t, 8> native_payload(const CalibrationResultMsg& m) noexce
 std::array<std::uint8_t, 8> native_payload(const GatewayHealthMsg& m) noexcept {
   return data_of(encode(m, kScheme));
 }
+std::array<std::uint8_t, 8> native_payload(const GatewayCountersMsg& m) noexcept {
+  return data_of(encode(m, kScheme));
+}
+std::array<std::uint8_t, 8> native_payload(const GatewayDropsMsg& m) noexcept {
+  return data_of(encode(m, kScheme));
+}
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandAckMsg& m) noexcept {
   return data_of(encode(m, kScheme));
 }
@@ -85,6 +92,14 @@ std::optional<CalibrationResultMsg> decode_native(std::span<const std::uint8_t> 
 template <>
 std::optional<GatewayHealthMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
   return decode_as<GatewayHealthMsg>(MessageKind::gateway_health, p);
+}
+template <>
+std::optional<GatewayCountersMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
+  return decode_as<GatewayCountersMsg>(MessageKind::gateway_counters, p);
+}
+template <>
+std::optional<GatewayDropsMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
+  return decode_as<GatewayDropsMsg>(MessageKind::gateway_drops, p);
 }
 template <>
 std::optional<GatewayCommandAckMsg> decode_native(std::span<const std::uint8_t> p) noexcept {

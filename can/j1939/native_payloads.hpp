@@ -21,6 +21,8 @@ std::array<std::uint8_t, 8> native_payload(const CompassFieldRawMsg& m) noexcept
 std::array<std::uint8_t, 8> native_payload(const CalibrationStatusMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const CalibrationResultMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const GatewayHealthMsg& m) noexcept;
+std::array<std::uint8_t, 8> native_payload(const GatewayCountersMsg& m) noexcept;
+std::array<std::uint8_t, 8> native_payload(const GatewayDropsMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandAckMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandMsg& m) noexcept;
 
@@ -41,6 +43,10 @@ template <>
 std::optional<CalibrationResultMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>
 std::optional<GatewayHealthMsg> decode_native(std::span<const std::uint8_t>) noexcept;
+template <>
+std::optional<GatewayCountersMsg> decode_native(std::span<const std::uint8_t>) noexcept;
+template <>
+std::optional<GatewayDropsMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>
 std::optional<GatewayCommandAckMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>

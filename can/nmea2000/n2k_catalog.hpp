@@ -37,7 +37,9 @@ namespace cgw::can::n2k {
 inline constexpr std::uint16_t kDefaultManufacturerCode = 2046;
 inline constexpr std::uint16_t kMaxManufacturerCode = 2046;  // 2047: not available
 inline constexpr std::uint8_t kDefaultGatewayAddress = 35;   // 0x23
-inline constexpr std::uint8_t kDefaultToolAddress = 249;     // 0xF9
+// The DBC's service tool, 249 (0xF9): the native protocol's (can/id_scheme.hpp), one constant so
+// that code using both namespaces sees one name.
+using can::kDefaultToolAddress;
 
 // The single-frame PGNs of the profile, in catalog order.
 enum class N2kMessageKind : std::uint8_t {

@@ -40,6 +40,10 @@ std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
       {0xFF41, period_of(r.compass_field_hz), true},
       {0xFF42, period_of(r.compass_field_raw_hz), c.output.raw_field},
       {0xFF47, period_of(r.gateway_health_hz), true},
+      // Cumulative counters: once a second whatever [rates] says, so that 16-bit differences of
+      // consecutive frames stay exact (docs/can-protocol.md "Counters").
+      {0xFF48, std::chrono::seconds(1), true},
+      {0xFF49, std::chrono::seconds(1), true},
       {65226, std::chrono::seconds(1), true},  // DM1: once a second, J1939-73
   };
 }
@@ -159,8 +163,9 @@ void J1939Profile::on_request(std::uint32_t pgn, std::uint8_t requester, std::ui
     run_claimer(nm::RequestForAddressClaim{destination}, now, out);
     return;
   }
-  static constexpr std::array<std::uint32_t, 11> kRequestable{
-      kPgnAddressClaim, 61459, 0xFF40, 0xFF41, 0xFF42, 0xFF45, 0xFF46, 0xFF47, 65226, 65227, 65256};
+  static constexpr std::array<std::uint32_t, 13> kRequestable{
+      kPgnAddressClaim, 61459,  0xFF40, 0xFF41, 0xFF42, 0xFF45, 0xFF46,
+      0xFF47,           0xFF48, 0xFF49, 65226,  65227,  65256};
   const nm::RequestDecision d =
       nm::decide_request(pgn, destination, claimer_.address(), kRequestable);
   if (std::holds_alternative<nm::Ignore>(d)) return;
@@ -319,6 +324,12 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
       return;
     case u(Pgn::gateway_health):
       send(pgn, 6, j::kGlobalAddress, j::native_payload(health_.next(g)), out);
+      return;
+    case u(Pgn::gateway_counters):
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(counters_message(g)), out);
+      return;
+    case u(Pgn::gateway_drops):
+      send(pgn, 6, j::kGlobalAddress, j::native_payload(drops_message(g)), out);
       return;
     case u(Pgn::dm1):
       if (to == j::kGlobalAddress) update_faults(g, out);  // the periodic one re-evaluates

@@ -9,7 +9,8 @@
 //                                   conditions re-evaluated for each one
 //   65227 DM2        on request     previously active DTCs with their occurrence counts
 //   0xFF40.. (PropB) the native messages (CompassHeading, CompassField, CompassFieldRaw,
-//                    CalibrationStatus, CalibrationResult, GatewayHealth) in their native layout
+//                    CalibrationStatus, CalibrationResult, GatewayHealth, GatewayCounters,
+//                    GatewayDrops) in their native layout
 //   61184 (PropA)    GatewayCommand in (from any source address, to us), GatewayCommandAck out
 //                    (to the sender): Proprietary B cannot be addressed, Proprietary A can
 //   60928, 59904, 59392, 65240 (when allowed): network management
@@ -76,6 +77,8 @@ class J1939Profile final : public NetworkProfile {
     calibration_status = 0xFF45,
     calibration_result = 0xFF46,
     gateway_health = 0xFF47,
+    gateway_counters = 0xFF48,
+    gateway_drops = 0xFF49,
   };
 
   void run_claimer(const can::netmgmt::ClaimEvent& e, Clock::time_point now, ProfileOutput& out);

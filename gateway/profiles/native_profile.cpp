@@ -3,12 +3,18 @@
 #include <algorithm>
 #include <string>
 
+#include "can/message_catalog.hpp"
 #include "can/messages.hpp"
 #include "gateway/profiles/profile_support.hpp"
 
 namespace cgw::gateway::profiles {
 
 namespace {
+
+// The catalog's cycle time of `kind`.
+Clock::duration catalog_period(can::MessageKind kind) noexcept {
+  return std::chrono::milliseconds(can::message_spec(kind).cycle_time_ms);
+}
 
 std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
   const RateSettings& r = c.rates;
@@ -17,6 +23,11 @@ std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
       {can::MessageKind::compass_field, period_of(r.compass_field_hz), true},
       {can::MessageKind::compass_field_raw, period_of(r.compass_field_raw_hz), c.output.raw_field},
       {can::MessageKind::gateway_health, period_of(r.gateway_health_hz), true},
+      // Cumulative counters at their catalog cycle (1 s) whatever [rates] says: the 16-bit drop
+      // counts are differenced modulo 2^16, exact only for frames a few seconds apart.
+      {can::MessageKind::gateway_counters, catalog_period(can::MessageKind::gateway_counters),
+       true},
+      {can::MessageKind::gateway_drops, catalog_period(can::MessageKind::gateway_drops), true},
   };
 }
 
@@ -53,6 +64,19 @@ can::CalibrationResultMsg result_message(const PublishResult& a) noexcept {
   return m;
 }
 
+// The conversions to the narrower unsigned types are the wrap the messages promise.
+can::GatewayCountersMsg counters_message(const GatewaySnapshot& g) noexcept {
+  return {.serial_lines_accepted = static_cast<std::uint32_t>(g.serial_lines_accepted),
+          .serial_lines_rejected = static_cast<std::uint32_t>(g.serial_lines_rejected)};
+}
+
+can::GatewayDropsMsg drops_message(const GatewaySnapshot& g) noexcept {
+  return {.can_rx_dropped_kernel = static_cast<std::uint16_t>(g.can_rx_dropped_kernel),
+          .commands_dropped_budget = static_cast<std::uint16_t>(g.commands_dropped_budget),
+          .can_frames_dropped = static_cast<std::uint16_t>(g.can_frames_dropped),
+          .commands_rejected = static_cast<std::uint16_t>(g.commands_rejected)};
+}
+
 SessionEvent session_event(const can::CommandDecode& d) noexcept {
   if (d.malformed()) {
     MalformedCommand m;
@@ -81,7 +105,21 @@ void NativeProfile::start(Clock::time_point, ProfileOutput&) {}
 void NativeProfile::on_frame(const can::ReceivedFrame& f, Clock::time_point, ProfileOutput& out) {
   const can::CommandDecode d = can::decode_gateway_command(f.frame, ids_);
   if (!d.is_command()) return;
+  if (d.sender) reply_to_ = *d.sender;
   out.session_events.push_back(session_event(d));
+}
+
+// Any frame on our command ID (remote and wrong-length ones included: on_frame answers them
+// Malformed), told by its identifier alone.
+std::optional<std::uint16_t> NativeProfile::answer_source(
+    const can::ReceivedFrame& f) const noexcept {
+  if ((f.frame.can_id & CAN_ERR_FLAG) != 0) return std::nullopt;
+  const auto id = can::identify(f.frame.can_id & ~CAN_RTR_FLAG, ids_);
+  if (!id || id->kind != can::MessageKind::gateway_command || id->node_id != ids_.node_id) {
+    return std::nullopt;
+  }
+  if (id->peer) return *id->peer;
+  return kUnaddressedSource;
 }
 
 void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
@@ -100,6 +138,12 @@ void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Pro
       case can::MessageKind::gateway_health:
         send_health(g, out);
         break;
+      case can::MessageKind::gateway_counters:
+        out.send(can::encode(counters_message(g), ids_), can::TxClass::periodic);
+        break;
+      case can::MessageKind::gateway_drops:
+        out.send(can::encode(drops_message(g), ids_), can::TxClass::periodic);
+        break;
       default:
         break;
     }
@@ -115,7 +159,7 @@ void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {
 }
 
 void NativeProfile::on_ack(const SendAck& a, ProfileOutput& out) {
-  out.send(can::encode(ack_message(a), ids_), can::TxClass::must_deliver);
+  out.send(can::encode(ack_message(a), ids_, reply_to_), can::TxClass::must_deliver);
 }
 
 void NativeProfile::on_status(const PublishStatus& s, ProfileOutput& out) {

@@ -22,10 +22,17 @@ REQUIRED = {
     "GatewayHealth": ["Uptime", "SensorState", "BusState", "CalibrationFile",
                       "SerialLinesAccepted", "SerialLinesRejected", "CanFramesDropped",
                       "CommandsRejected"],
+    "GatewayCounters": ["SerialLinesAccepted", "SerialLinesRejected"],
+    "GatewayDrops": ["CanRxDroppedKernel", "CommandsDroppedBudget", "CanFramesDropped",
+                     "CommandsRejected"],
 }
 CYCLE_MS = {"CompassHeading": 100, "CompassField": 100, "CompassFieldRaw": 100,
             "CalibrationStatus": 5000, "GatewayHealth": 1000, "GatewayCommand": 0,
-            "GatewayCommandAck": 0, "CalibrationResult": 0}
+            "GatewayCommandAck": 0, "CalibrationResult": 0, "GatewayCounters": 1000,
+            "GatewayDrops": 1000}
+# Cumulative wrapping counters: every raw value is a count, so they have no not-available value
+# (their comment says so instead).
+CUMULATIVE = {"GatewayCounters", "GatewayDrops"}
 
 
 def main():
@@ -49,9 +56,17 @@ def main():
         for s in frame.signals:
             if not s.comment:
                 failures.append(f"{message}.{s.name}: no comment")
+            elif message in CUMULATIVE:
+                if "No not-available value" not in s.comment:
+                    failures.append(f"{message}.{s.name}: comment does not say it has no "
+                                    "not-available value")
+                if not_available_raw(s) is not None:
+                    failures.append(f"{message}.{s.name}: a NotAvailable VAL_ entry")
+                if "wrap around modulo" not in s.comment:
+                    failures.append(f"{message}.{s.name}: comment does not say it wraps")
             elif "Not available: raw" not in s.comment:
                 failures.append(f"{message}.{s.name}: comment does not give the not-available value")
-            if not_available_raw(s) is None:
+            if message not in CUMULATIVE and not_available_raw(s) is None:
                 failures.append(f"{message}.{s.name}: no NotAvailable VAL_ entry")
             if not s.is_little_endian:
                 failures.append(f"{message}.{s.name}: not little-endian")

@@ -59,6 +59,9 @@ TEST(MessageCatalog, HasExactlyTheRequiredMessageAndSignalNames) {
       {"GatewayHealth",
        {"Uptime", "SensorState", "BusState", "CalibrationFile", "SerialLinesAccepted",
         "SerialLinesRejected", "CanFramesDropped", "CommandsRejected"}},
+      {"GatewayCounters", {"SerialLinesAccepted", "SerialLinesRejected"}},
+      {"GatewayDrops",
+       {"CanRxDroppedKernel", "CommandsDroppedBudget", "CanFramesDropped", "CommandsRejected"}},
   };
   ASSERT_EQ(required.size(), kMessageCatalog.size());
   for (const Required& r : required) {
@@ -106,6 +109,18 @@ TEST(MessageCatalog, EverySignalHasANotAvailableValueOutsideItsValidRange) {
       const std::int64_t lo = s.is_signed ? -(std::int64_t{1} << (s.length - 1)) : 0;
       const std::int64_t hi =
           s.is_signed ? (std::int64_t{1} << (s.length - 1)) - 1 : (std::int64_t{1} << s.length) - 1;
+      EXPECT_FALSE(s.comment.empty());
+      EXPECT_EQ(s.comment.find('"'), std::string_view::npos) << "quotes break CM_";
+      if (!s.has_not_available) {
+        // The cumulative counters: every raw value is a count, and the count wraps.
+        EXPECT_TRUE(m.kind == MessageKind::gateway_counters ||
+                    m.kind == MessageKind::gateway_drops);
+        EXPECT_FALSE(s.is_signed);
+        EXPECT_EQ(r.min, lo);
+        EXPECT_EQ(r.max, hi);
+        EXPECT_EQ(s.out_of_range, OutOfRange::wrap);
+        continue;
+      }
       EXPECT_GE(r.min, lo);
       EXPECT_LE(r.max, hi);
       EXPECT_LE(r.min, r.max);
@@ -117,8 +132,6 @@ TEST(MessageCatalog, EverySignalHasANotAvailableValueOutsideItsValidRange) {
       // The physical limits are whole raw steps (the DBC's [min|max] decode exactly).
       EXPECT_NEAR(s.offset + static_cast<double>(r.min) * s.scale, s.minimum, s.scale * 1e-6);
       EXPECT_NEAR(s.offset + static_cast<double>(r.max) * s.scale, s.maximum, s.scale * 1e-6);
-      EXPECT_FALSE(s.comment.empty());
-      EXPECT_EQ(s.comment.find('"'), std::string_view::npos) << "quotes break CM_";
     }
     EXPECT_FALSE(m.comment.empty()) << m.name;
   }
@@ -204,9 +217,50 @@ TEST(MessageCatalog, CycleTimesMatchTheProtocol) {
   EXPECT_EQ(message_spec(MessageKind::calibration_status).cycle_time_ms, 5000u);
   EXPECT_EQ(message_spec(MessageKind::calibration_status).fast_cycle_time_ms, 500u);
   EXPECT_EQ(message_spec(MessageKind::gateway_health).cycle_time_ms, 1000u);
+  EXPECT_EQ(message_spec(MessageKind::gateway_counters).cycle_time_ms, 1000u);
+  EXPECT_EQ(message_spec(MessageKind::gateway_drops).cycle_time_ms, 1000u);
   EXPECT_EQ(message_spec(MessageKind::gateway_command).cycle_time_ms, 0u);
   EXPECT_EQ(message_spec(MessageKind::gateway_command).sender, Sender::service_tool);
   EXPECT_EQ(message_spec(MessageKind::gateway_command_ack).sender, Sender::gateway);
+}
+
+// Issue 12 "Counters that count": GatewayHealth's per-period counts saturate at 254, so 20,000
+// lines/s read as 254. The cumulative ones are full-width and wrap, and have no not-available
+// value to skip.
+TEST(MessageCatalog, CountersThatCountAreCumulativeAndWrap) {
+  const MessageSpec& c = message_spec(MessageKind::gateway_counters);
+  ASSERT_EQ(c.signals.size(), 2u);
+  EXPECT_EQ(c.signals[0].name, "SerialLinesAccepted");
+  EXPECT_EQ(c.signals[0].start_bit, 0);
+  EXPECT_EQ(c.signals[0].length, 32);
+  EXPECT_EQ(c.signals[1].name, "SerialLinesRejected");
+  EXPECT_EQ(c.signals[1].start_bit, 32);
+  EXPECT_EQ(c.signals[1].length, 32);
+  const MessageSpec& d = message_spec(MessageKind::gateway_drops);
+  const char* drops[] = {"CanRxDroppedKernel", "CommandsDroppedBudget", "CanFramesDropped",
+                         "CommandsRejected"};
+  ASSERT_EQ(d.signals.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(d.signals[i].name, drops[i]);
+    EXPECT_EQ(static_cast<std::size_t>(d.signals[i].start_bit), 16 * i);
+    EXPECT_EQ(d.signals[i].length, 16);
+  }
+  for (const MessageSpec* m : {&c, &d}) {
+    for (const SignalSpec& s : m->signals) {
+      SCOPED_TRACE(std::string(m->name) + "." + std::string(s.name));
+      EXPECT_FALSE(s.has_not_available);
+      const std::int64_t top = (std::int64_t{1} << s.length) - 1;
+      EXPECT_EQ(interpret(s, top).status, SignalStatus::valid) << "the top value is a count";
+      EXPECT_EQ(to_raw(s, static_cast<double>(top) + 1.0), 0) << "and the next one wraps to 0";
+      EXPECT_EQ(to_raw(s, static_cast<double>(top)), top);
+    }
+  }
+  // Every other signal keeps its not-available value.
+  for (const MessageSpec& m : kMessageCatalog) {
+    if (&m == &c || &m == &d) continue;
+    for (const SignalSpec& s : m.signals)
+      EXPECT_TRUE(s.has_not_available) << m.name << "." << s.name;
+  }
 }
 
 }  // namespace

@@ -47,14 +47,18 @@ struct Case {
   std::vector<std::optional<double>> physical;  // catalog order
 };
 
-// min / max / not-available of every signal at once, through the generic catalog codec.
+// min / max / not-available of every signal at once, through the generic catalog codec. A
+// cumulative counter has no not-available value: its "na" case is what the codec sends for a
+// missing value, the minimum (and canmatrix must decode that count).
 Case generic_case(MessageKind kind, const std::string& label, const IdScheme& ids) {
   const MessageSpec& m = message_spec(kind);
   Case c{label, kind, {}, {}};
   for (const SignalSpec& s : m.signals) {
     if (label == "min") c.physical.push_back(s.minimum);
     if (label == "max") c.physical.push_back(s.maximum);
-    if (label == "na") c.physical.push_back(std::nullopt);
+    if (label == "na") {
+      c.physical.push_back(s.has_not_available ? std::nullopt : std::optional<double>(s.minimum));
+    }
   }
   c.frame = encode_physical(m, ids, c.physical);
   return c;
@@ -101,6 +105,10 @@ std::vector<Case> typical_cases(const IdScheme& ids) {
              ids),
       {86400.0, raw_of(SensorState::ok), raw_of(BusState::active),
        raw_of(CalibrationFileState::missing), 10.0, 1.0, 0.0, 2.0});
+  add(MessageKind::gateway_counters, encode(GatewayCountersMsg{72000000, 17}, ids),
+      {72000000.0, 17.0});
+  add(MessageKind::gateway_drops, encode(GatewayDropsMsg{1, 300, 0, 2}, ids),
+      {1.0, 300.0, 0.0, 2.0});
   return out;
 }
 

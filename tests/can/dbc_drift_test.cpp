@@ -55,6 +55,41 @@ TEST(DbcDrift, OtherSchemesOnlyChangeIdentifiers) {
   // DBC marks extended IDs with bit 31: 0x18FF4023 | 0x80000000.
   EXPECT_NE(ext.find("BO_ 2566864931 CompassHeading: 8 CompassGateway"), std::string::npos);
   EXPECT_NE(ext.find("BA_ \"VFrameFormat\" BO_ 2566864931 1;"), std::string::npos);
+  // The 29-bit command pair on Proprietary A between node 0x23 and the tool: 0x18EF23F9 and
+  // 0x18EFF923 (| 0x80000000), another tool address on request.
+  EXPECT_NE(ext.find("BO_ " + std::to_string(0x98EF23F9u) + " GatewayCommand: 8 ServiceTool"),
+            std::string::npos);
+  EXPECT_NE(ext.find("BO_ " + std::to_string(0x98EFF923u) + " GatewayCommandAck: 8 CompassGateway"),
+            std::string::npos);
+  const std::string tool22 = cgw::can::dbc_text(cgw::can::default_scheme(true, 0x23), 0x22);
+  EXPECT_NE(tool22.find("BO_ " + std::to_string(0x98EF2322u) + " GatewayCommand: 8 ServiceTool"),
+            std::string::npos);
+  EXPECT_NE(tool22.find("here at address 34"), std::string::npos);
+  // The new messages on 0xFF48/0xFF49.
+  EXPECT_NE(ext.find("BO_ " + std::to_string(0x98FF4823u) + " GatewayCounters: 8 CompassGateway"),
+            std::string::npos);
+  EXPECT_NE(ext.find("BO_ " + std::to_string(0x98FF4923u) + " GatewayDrops: 8 CompassGateway"),
+            std::string::npos);
+}
+
+// A cumulative counter has no not-available value: no NotAvailable VAL_ entry, no
+// GenSigStartValue (the default 0), and its comment says so instead of naming a raw value.
+TEST(DbcDrift, CumulativeCountersHaveNoNotAvailableValue) {
+  const std::string dbc = cgw::can::dbc_text(cgw::can::default_scheme(false, 0));
+  EXPECT_EQ(dbc.find("VAL_ 1408 "), std::string::npos);
+  EXPECT_EQ(dbc.find("VAL_ 1424 "), std::string::npos);
+  EXPECT_EQ(dbc.find("SG_ 1408 SerialLinesAccepted 4294967295"), std::string::npos);
+  EXPECT_EQ(dbc.find("\"GenSigStartValue\" SG_ 1424 "), std::string::npos);
+  EXPECT_NE(dbc.find(" SG_ SerialLinesAccepted : 0|32@1+ (1,0) [0|4294967295] \"\" ServiceTool"),
+            std::string::npos);
+  const std::size_t cm = dbc.find("CM_ SG_ 1424 CanRxDroppedKernel ");
+  ASSERT_NE(cm, std::string::npos);
+  const std::string line = dbc.substr(cm, dbc.find('\n', cm) - cm);
+  EXPECT_NE(line.find("Values wrap around modulo 65536. No not-available value"), std::string::npos)
+      << line;
+  EXPECT_EQ(line.find("Not available: raw"), std::string::npos) << line;
+  // GatewayHealth keeps its own.
+  EXPECT_NE(dbc.find("VAL_ 1392 SerialLinesAccepted 255 \"NotAvailable\" ;"), std::string::npos);
 }
 
 }  // namespace

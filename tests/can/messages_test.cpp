@@ -166,6 +166,71 @@ TEST(Messages, Health) {
   }
 }
 
+// Issue 12 "Counters that count": cumulative, full-width, wrapping; every raw value is a count.
+TEST(Messages, CountersThatCountRoundTripAtEveryValueAndWrap) {
+  for (const bool extended : {false, true}) {
+    const IdScheme ids = default_scheme(extended, 2);
+    const GatewayCountersMsg zero{};
+    EXPECT_EQ(round_trip(zero, ids), zero);
+    const GatewayCountersMsg high{20000u * 3600u * 24u, 0xFFFFFFFFu};  // 20,000 lines/s for a day
+    EXPECT_EQ(round_trip(high, ids), high);
+    const GatewayDropsMsg drops{1, 0xFFFF, 40000, 7};
+    EXPECT_EQ(round_trip(drops, ids), drops);
+  }
+  const can_frame c = encode(GatewayCountersMsg{0x04030201u, 0xFFFFFFFFu}, kNode2);
+  EXPECT_EQ(c.can_id, 0x582u);
+  EXPECT_EQ(c.len, 8);
+  const std::uint8_t want_c[8] = {0x01, 0x02, 0x03, 0x04, 0xFF, 0xFF, 0xFF, 0xFF};
+  for (int i = 0; i < 8; ++i)
+    EXPECT_EQ(c.data[i], want_c[i]) << i;
+  const can_frame d = encode(GatewayDropsMsg{0x0102, 0x0304, 0x0506, 0xFFFF}, kNode2);
+  EXPECT_EQ(d.can_id, 0x592u);
+  const std::uint8_t want_d[8] = {0x02, 0x01, 0x04, 0x03, 0x06, 0x05, 0xFF, 0xFF};
+  for (int i = 0; i < 8; ++i)
+    EXPECT_EQ(d.data[i], want_d[i]) << i;
+  // All ones is a count (0xFFFF frames dropped), not "not available".
+  can_frame ones = d;
+  for (auto& b : ones.data)
+    b = 0xFF;
+  const auto all = decode<GatewayDropsMsg>(ones, kNode2);
+  ASSERT_TRUE(all);
+  EXPECT_EQ(all->can_rx_dropped_kernel, 0xFFFF);
+  EXPECT_EQ(all->commands_rejected, 0xFFFF);
+  EXPECT_FALSE(decode<GatewayDropsMsg>(c, kNode2));
+  EXPECT_FALSE(decode<GatewayCountersMsg>(c, default_scheme(false, 3)));
+}
+
+// Issue 11, item 11: a 29-bit command from any sender decodes as ours and says who sent it; the
+// ack is addressed back to it.
+TEST(Messages, TwentyNineBitCommandFromAnySenderAndAckToIt) {
+  const IdScheme ids = default_scheme(true, 0x23);
+  for (const std::uint8_t sender : {std::uint8_t{0xF9}, std::uint8_t{0x22}}) {
+    const can_frame f = encode(GatewayCommandMsg{Opcode::request_status, 4, 0}, ids, sender);
+    EXPECT_EQ(f.can_id, (0x18EF2300u | sender) | CAN_EFF_FLAG);
+    const CommandDecode d = decode_gateway_command(f, ids);
+    EXPECT_EQ(d.status, CommandFrameStatus::ok);
+    EXPECT_EQ(d.sender, sender);
+    EXPECT_EQ(decode<GatewayCommandMsg>(f, ids), (GatewayCommandMsg{Opcode::request_status, 4, 0}));
+    EXPECT_FALSE(decode_gateway_command(f, default_scheme(true, 0x24)).is_command());
+
+    const GatewayCommandAckMsg a{Opcode::request_status, 4, CommandResult::ok};
+    const can_frame ack = encode(a, ids, sender);
+    EXPECT_EQ(ack.can_id, (0x18EF0023u | (std::uint32_t{sender} << 8)) | CAN_EFF_FLAG);
+    EXPECT_EQ(decode<GatewayCommandAckMsg>(ack, ids), a);
+    EXPECT_FALSE(decode_gateway_command(ack, ids).is_command());
+  }
+  // Malformed ones say their sender too (the ack of a remote frame goes back to it).
+  can_frame rtr{};
+  rtr.can_id = command_id(ids, 0x22) | CAN_RTR_FLAG;
+  const CommandDecode r = decode_gateway_command(rtr, ids);
+  EXPECT_EQ(r.status, CommandFrameStatus::remote_frame);
+  EXPECT_EQ(r.sender, 0x22);
+  // 11-bit IDs carry no sender.
+  EXPECT_FALSE(decode_gateway_command(
+                   encode(GatewayCommandMsg{Opcode::request_status, 4, 0}, kNode2, 0x22), kNode2)
+                   .sender);
+}
+
 TEST(Messages, IdsFollowTheScheme) {
   EXPECT_EQ(encode(CompassHeadingMsg{}, default_scheme(false, 0)).can_id, 0x500u);
   EXPECT_EQ(encode(CompassFieldMsg{}, default_scheme(false, 0)).can_id, 0x510u);
@@ -173,6 +238,10 @@ TEST(Messages, IdsFollowTheScheme) {
   EXPECT_EQ(encode(GatewayCommandAckMsg{}, kNode2).can_id, 0x542u);
   const can_frame ext = encode(CompassHeadingMsg{}, default_scheme(true, 0x23));
   EXPECT_EQ(ext.can_id, 0x18FF4023u | CAN_EFF_FLAG);
+  EXPECT_EQ(encode(GatewayCountersMsg{}, default_scheme(true, 0x23)).can_id,
+            0x18FF4823u | CAN_EFF_FLAG);
+  EXPECT_EQ(encode(GatewayDropsMsg{}, default_scheme(true, 0x23)).can_id,
+            0x18FF4923u | CAN_EFF_FLAG);
 }
 
 TEST(Messages, DecodeRejectsOtherNodesMessagesAndFormats) {

@@ -3,7 +3,7 @@
 # so `ctest -j2` runs two at a time. They need the binaries: build `all` first.
 set(_e2e ${CMAKE_CURRENT_SOURCE_DIR}/test_gateway_e2e.py)
 foreach(scenario E2eCalibration E2eHmr3300ModeSwitch E2eHmr3300Reconnect E2eCommandsAndPersistence
-    E2eFaults E2eShutdown)
+    E2eFaults E2eShutdown E2eExtendedIds)
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()

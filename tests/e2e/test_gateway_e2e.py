@@ -17,6 +17,8 @@ import tempfile
 import time
 import unittest
 
+import can  # python3-can (Debian), as tools/cgw_client.py uses it
+
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness  # noqa: E402
 from harness import Env, angle_diff_deg, mean, wait_heading  # noqa: E402
@@ -498,6 +500,76 @@ class E2eFaults(unittest.TestCase):
         self.assertEqual(health.named["CalibrationFile"], "Corrupt")
         self.assertEqual(gw.stop(), 0)
         self.assertIn("unusable", gw.log_text())
+        self._ok = True
+
+
+class E2eExtendedIds(unittest.TestCase):
+    """29-bit identifiers (issue 11, item 11): commands from any source address to the node on
+    J1939 Proprietary A, each ack back to its sender; the data and the cumulative counters on
+    Proprietary B from the node; decoded with the DBC compass-decode generates for 29-bit IDs."""
+
+    NODE = 0x23
+
+    def setUp(self):
+        self.env = Env()
+        self._ok = False
+        self.clients = []
+
+    def tearDown(self):
+        for c in self.clients:
+            c.close()
+        self.env.close(keep_on_failure=not self._ok)
+
+    def test_commands_from_two_senders_are_acked_back_to_each(self):
+        env = self.env
+        dbc = os.path.join(env.dir, "extended.dbc")
+        with open(dbc, "w") as f:
+            subprocess.run([os.path.join(harness.BIN, "compass-decode"), "--print-dbc",
+                            "--extended"], stdout=f, check=True)
+        tool = harness.GatewayClient("vcan0", dbc, node_id=self.NODE, source_address=0xF9)
+        other = harness.GatewayClient("vcan0", dbc, node_id=self.NODE, source_address=0x22)
+        self.clients += [tool, other]
+        sim = env.sim(field_sim_args("hold 45 300"))
+        env.gateway(sim.link, ["--protocol", "hmr3000", "--extended-ids", "true",
+                               "--node-id", str(self.NODE)])
+        h = wait_heading(tool, 10)
+        self.assertIsNotNone(h, "no 29-bit CompassHeading (18FF4023) decoded")
+
+        # Interleaved, so a wrong reply_to would show: each sender gets its own ack only.
+        tool.send_raw(tool.encode_command("RequestStatus", 11))
+        other.send_raw(other.encode_command("SetDeclination", 12, 150))
+        ack_tool = tool.wait_for(lambda d: d.name == "GatewayCommandAck", 3)
+        ack_other = other.wait_for(lambda d: d.name == "GatewayCommandAck", 3)
+        self.assertIsNotNone(ack_tool, "no ack to 0xF9 (18EFF923)")
+        self.assertIsNotNone(ack_other, "no ack to 0x22 (18EF2223)")
+        self.assertEqual((ack_tool["Sequence"], ack_tool.named["Result"]), (11, "Ok"))
+        self.assertEqual((ack_other["Sequence"], ack_other.named["Opcode"]), (12, "SetDeclination"))
+        self.assertEqual(ack_other.named["Result"], "Ok")
+        self.assertIsNone(tool.wait_for(lambda d: d.name == "GatewayCommandAck", 1.0),
+                          "0xF9 also saw an ack addressed to 0x22")
+        self.assertEqual(tool.command("RequestStatus"), "Ok")
+        self.assertEqual(other.command("FinishCalibration"), "RejectedInState")
+
+        # The old 29-bit command ID (Proprietary B 0xFF43, the gateway's own address as source)
+        # is nothing any more; neither is a command to another node.
+        raw = tool.encode_command("RequestStatus", 13)
+        tool.bus.send(can.Message(arbitration_id=0x18FF4300 | self.NODE, is_extended_id=True,
+                                  data=raw))
+        tool.bus.send(can.Message(arbitration_id=0x18EF24F9, is_extended_id=True, data=raw))
+        self.assertIsNone(tool.wait_for(lambda d: d.name == "GatewayCommandAck", 1.0))
+
+        # The cumulative counters: lines accepted grow by about the compass rate (10 Hz).
+        first = tool.wait_for(lambda d: d.name == "GatewayCounters", 3)
+        second = tool.wait_for(lambda d: d.name == "GatewayCounters", 3)
+        drops = tool.wait_for(lambda d: d.name == "GatewayDrops", 3)
+        self.assertIsNotNone(first)
+        self.assertIsNotNone(second)
+        self.assertIsNotNone(drops)
+        lines = (int(second["SerialLinesAccepted"]) - int(first["SerialLinesAccepted"])) % 2**32
+        self.assertGreaterEqual(lines, 5)
+        self.assertLessEqual(lines, 30)
+        print(f"29-bit: acks to 0xF9 and 0x22, {lines} lines/s from GatewayCounters, "
+              f"GatewayDrops {drops.values}")
         self._ok = True
 
 

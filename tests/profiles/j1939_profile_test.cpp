@@ -278,4 +278,61 @@ TEST_F(J1939ProfileTest, ACommandFloodIsBudgetedBySenderAnswerSourceNamesIt) {
   EXPECT_FALSE(p.answer_source(claim(0x50, 1234)));
 }
 
+// Issue 12 "Counters that count": the cumulative GatewayCounters and GatewayDrops on their
+// Proprietary B PGNs 0xFF48/0xFF49, once a second, and on request.
+TEST_F(J1939ProfileTest, CountersThatCountOnProprietaryBEverySecond) {
+  J1939Profile p = claimed();
+  GatewaySnapshot g = snapshot();
+  g.serial_lines_accepted = (std::uint64_t{1} << 32) + 5;  // wraps modulo 2^32
+  g.serial_lines_rejected = 2;
+  g.can_rx_dropped_kernel = 3;
+  g.commands_dropped_budget = 70000;  // wraps modulo 2^16
+  g.can_frames_dropped = 4;
+  g.commands_rejected = 6;
+  ProfileOutput out;
+  p.on_tick(g, t0 + 1s, out);
+  const J1939Message* counters = find(out, 0xFF48);
+  const J1939Message* drops = find(out, 0xFF49);
+  ASSERT_TRUE(counters);
+  ASSERT_TRUE(drops);
+  EXPECT_EQ(counters->destination, j::kGlobalAddress);
+  EXPECT_EQ(counters->priority, 6);
+  const auto c = j::decode_native<cgw::can::GatewayCountersMsg>(counters->payload());
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->serial_lines_accepted, 5u);
+  EXPECT_EQ(c->serial_lines_rejected, 2u);
+  const auto d = j::decode_native<cgw::can::GatewayDropsMsg>(drops->payload());
+  ASSERT_TRUE(d);
+  EXPECT_EQ(*d, (cgw::can::GatewayDropsMsg{3, 70000 - 65536, 4, 6}));
+  ProfileOutput between;
+  p.on_tick(g, t0 + 1500ms, between);
+  EXPECT_FALSE(find(between, 0xFF48));
+
+  ProfileOutput asked;
+  p.on_j1939(request(0xFF49, 0x33, 128), t0 + 1600ms, asked);
+  ASSERT_TRUE(find(asked, 0xFF49));
+}
+
+// Issue 12: J1939 keeps its fixed repetition rates by default; --tx-mode on-sample sends 65256
+// and the native heading with the sample that made them.
+TEST_F(J1939ProfileTest, SendOnSampleIsAvailableButNotTheDefault) {
+  {
+    J1939Profile p = claimed();
+    sample(45.0, t0 + 300ms);
+    ProfileOutput out;
+    p.on_sample(*latest_, t0 + 300ms, out);
+    EXPECT_FALSE(find(out, 65256)) << "schedule by default: the tick sends it";
+  }
+  config_.rates.tx_mode = cgw::gateway::TxMode::on_sample;
+  latest_.reset();
+  J1939Profile p = claimed();
+  sample(45.0, t0 + 300ms);
+  ProfileOutput out;
+  p.on_sample(*latest_, t0 + 300ms, out);
+  const auto* vds = find(out, 65256);
+  ASSERT_TRUE(vds);
+  EXPECT_NEAR(*j::decode_vehicle_direction_speed(vds->payload())->compass_bearing_deg, 45.0, 0.01);
+  EXPECT_TRUE(find(out, 0xFF40)) << "the native heading too";
+}
+
 }  // namespace

@@ -1,6 +1,8 @@
 // The native profile (gateway/profiles/native_profile.hpp): commands of this node become session
-// events (malformed ones too, so each gets its answer), other frames nothing; the periodic
-// messages follow the schedule; GatewayHealth carries counts per period.
+// events (malformed ones too, so each gets its answer), other frames nothing; with 29-bit IDs a
+// command comes from any source address and its ack goes back there; the periodic messages
+// follow the schedule; GatewayHealth carries counts per period, GatewayCounters and GatewayDrops
+// cumulative ones.
 #include "gateway/profiles/native_profile.hpp"
 
 #include <gtest/gtest.h>
@@ -109,6 +111,157 @@ TEST(NativeProfile, NotAvailableIsNotOkInTheFirstHeading) {
   EXPECT_EQ(h->sensor_state, cgw::can::SensorState::no_data);
   EXPECT_EQ(h->reference, cgw::can::HeadingReference::true_north);
   EXPECT_FALSE(h->heading_deg);
+}
+
+GatewayConfig extended_config(std::uint8_t node) {
+  GatewayConfig c;
+  c.can.extended_ids = true;
+  c.can.node_id = node;
+  return c;
+}
+
+cgw::gateway::SendAck ack_of(const Command& c) {
+  return {static_cast<std::uint8_t>(c.opcode), c.sequence, cgw::can::CommandResult::ok};
+}
+
+// Issue 11, item 11: with 29-bit IDs a command frame carried the gateway's own address as its
+// source, so a J1939 tool (which sends from its own address) could not reach it, and the ack went
+// to no one in particular. Now: from any source address to our node, the ack back to the sender.
+TEST(NativeProfile, TwentyNineBitCommandSourceIsTheSenderAndTheAckGoesBack) {
+  NativeProfile p(extended_config(0x23), t0);
+  for (const std::uint8_t sender : {std::uint8_t{0xF9}, std::uint8_t{0x22}}) {
+    SCOPED_TRACE(int{sender});
+    cgw::can::GatewayCommandMsg m{cgw::can::Opcode::request_status, sender, 0};
+    const can_frame f = cgw::can::encode(m, p.ids(), sender);
+    EXPECT_EQ(f.can_id, (0x18EF2300u | sender) | CAN_EFF_FLAG);  // 18EFnnss
+    ProfileOutput out;
+    p.on_frame(received(f), t0, out);
+    ASSERT_EQ(out.session_events.size(), 1u);
+    const Command c = std::get<Command>(out.session_events[0]);
+    EXPECT_EQ(c.sequence, sender);
+
+    ProfileOutput ack;
+    p.on_ack(ack_of(c), ack);
+    ASSERT_EQ(ack.frames.size(), 1u);
+    const can_frame& a = ack.frames[0].frame;
+    EXPECT_EQ(a.can_id, (0x18EF0023u | (std::uint32_t{sender} << 8)) | CAN_EFF_FLAG);  // 18EFssnn
+    EXPECT_EQ(ack.frames[0].cls, cgw::can::TxClass::must_deliver);
+    const auto decoded = cgw::can::decode<cgw::can::GatewayCommandAckMsg>(a, p.ids());
+    ASSERT_TRUE(decoded);
+    EXPECT_EQ(decoded->sequence, sender);
+  }
+
+  // A malformed command (wrong length) from 0x22 is answered to 0x22 as well.
+  can_frame shortf = cgw::can::encode(cgw::can::GatewayCommandMsg{}, p.ids(), 0x22);
+  shortf.len = 3;
+  ProfileOutput bad;
+  p.on_frame(received(shortf), t0, bad);
+  ASSERT_EQ(bad.session_events.size(), 1u);
+  ASSERT_TRUE(std::holds_alternative<MalformedCommand>(bad.session_events[0]));
+  ProfileOutput bad_ack;
+  p.on_ack({std::nullopt, std::nullopt, cgw::can::CommandResult::malformed}, bad_ack);
+  ASSERT_EQ(bad_ack.frames.size(), 1u);
+  EXPECT_EQ(bad_ack.frames[0].frame.can_id, 0x18EF2223u | CAN_EFF_FLAG);
+
+  // To another node, an ack of someone else, the old Proprietary B command ID: nothing.
+  ProfileOutput none;
+  p.on_frame(
+      received(cgw::can::encode(cgw::can::GatewayCommandMsg{cgw::can::Opcode::request_status, 1, 0},
+                                cgw::can::default_scheme(true, 0x24), 0xF9)),
+      t0, none);
+  can_frame old{};
+  old.can_id = 0x18FF4323u | CAN_EFF_FLAG;
+  old.len = 8;
+  p.on_frame(received(old), t0, none);
+  p.on_frame(received(cgw::can::encode(cgw::can::GatewayCommandAckMsg{}, p.ids(), 0xF9)), t0, none);
+  EXPECT_TRUE(none.session_events.empty());
+}
+
+// The key of the per-source command budget: who sent a frame on_frame would answer.
+TEST(NativeProfile, AnswerSourceIsTheSenderOfEveryFrameOnOurCommandId) {
+  using cgw::gateway::profiles::kUnaddressedSource;
+  const cgw::can::GatewayCommandMsg m{cgw::can::Opcode::request_status, 1, 0};
+
+  NativeProfile std_p(GatewayConfig{}, t0);
+  EXPECT_EQ(std_p.answer_source(received(cgw::can::encode(m, std_p.ids()))), kUnaddressedSource);
+  can_frame rtr{};
+  rtr.can_id = cgw::can::can_id(cgw::can::MessageKind::gateway_command, std_p.ids()) | CAN_RTR_FLAG;
+  EXPECT_EQ(std_p.answer_source(received(rtr)), kUnaddressedSource);  // answered Malformed
+  can_frame shortf = cgw::can::encode(m, std_p.ids());
+  shortf.len = 1;
+  EXPECT_EQ(std_p.answer_source(received(shortf)), kUnaddressedSource);
+  EXPECT_FALSE(
+      std_p.answer_source(received(cgw::can::encode(m, cgw::can::default_scheme(false, 3)))));
+  EXPECT_FALSE(
+      std_p.answer_source(received(cgw::can::encode(cgw::can::GatewayHealthMsg{}, std_p.ids()))));
+  can_frame err = cgw::can::encode(m, std_p.ids());
+  err.can_id |= CAN_ERR_FLAG;
+  EXPECT_FALSE(std_p.answer_source(received(err)));
+
+  NativeProfile ext_p(extended_config(0x23), t0);
+  EXPECT_EQ(ext_p.answer_source(received(cgw::can::encode(m, ext_p.ids(), 0xF9))), 0xF9);
+  EXPECT_EQ(ext_p.answer_source(received(cgw::can::encode(m, ext_p.ids(), 0x22))), 0x22);
+  can_frame ext_rtr{};
+  ext_rtr.can_id = cgw::can::command_id(ext_p.ids(), 0x22) | CAN_RTR_FLAG;
+  EXPECT_EQ(ext_p.answer_source(received(ext_rtr)), 0x22);
+  EXPECT_FALSE(ext_p.answer_source(
+      received(cgw::can::encode(m, cgw::can::default_scheme(true, 0x24), 0xF9))));
+  EXPECT_FALSE(ext_p.answer_source(
+      received(cgw::can::encode(cgw::can::GatewayCommandAckMsg{}, ext_p.ids(), 0xF9))));
+  EXPECT_FALSE(ext_p.answer_source(received(cgw::can::encode(m, std_p.ids()))));  // 11-bit
+}
+
+// Issue 12 "Counters that count": GatewayCounters and GatewayDrops every second, cumulative since
+// start-up and wrapping (modulo 2^32 and 2^16), straight from the snapshot.
+TEST(NativeProfile, CountersThatCountAreCumulativeEverySecond) {
+  GatewayConfig c;
+  c.rates.gateway_health_hz = 0.2;  // GatewayHealth's rate does not move them
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest;
+  GatewaySnapshot g;
+  g.latest = &latest;
+  std::vector<cgw::can::GatewayCountersMsg> counters;
+  std::vector<cgw::can::GatewayDropsMsg> drops;
+  const auto tick = [&](Clock::time_point now) {
+    ProfileOutput out;
+    p.on_tick(g, now, out);
+    for (const auto& f : out.frames) {
+      if (auto m = cgw::can::decode<cgw::can::GatewayCountersMsg>(f.frame, p.ids())) {
+        counters.push_back(*m);
+      }
+      if (auto m = cgw::can::decode<cgw::can::GatewayDropsMsg>(f.frame, p.ids())) {
+        drops.push_back(*m);
+        EXPECT_EQ(f.cls, cgw::can::TxClass::periodic);
+      }
+    }
+  };
+  constexpr std::uint64_t k2e32 = std::uint64_t{1} << 32;
+  g.serial_lines_accepted = k2e32 - 10000;  // about to wrap
+  g.serial_lines_rejected = 3;
+  g.can_rx_dropped_kernel = 5;
+  g.commands_dropped_budget = 6;
+  g.can_frames_dropped = 65530;
+  g.commands_rejected = 8;
+  tick(t0 + 500ms);  // not due yet
+  EXPECT_TRUE(counters.empty());
+  tick(t0 + 1s);
+  g.serial_lines_accepted = k2e32 + 10000;  // 20,000 lines in one second, past the wrap
+  g.can_frames_dropped = 65536 + 9;         // 15 more, past the wrap
+  tick(t0 + 2s);
+  ASSERT_EQ(counters.size(), 2u);
+  ASSERT_EQ(drops.size(), 2u);
+  EXPECT_EQ(counters[0].serial_lines_accepted, k2e32 - 10000);
+  EXPECT_EQ(counters[0].serial_lines_rejected, 3u);
+  EXPECT_EQ(drops[0], (cgw::can::GatewayDropsMsg{5, 6, 65530, 8}));
+  EXPECT_EQ(counters[1].serial_lines_accepted, 10000u);
+  EXPECT_EQ(drops[1].can_frames_dropped, 9u);
+  // A receiver's difference modulo 2^32 / 2^16 is the true count between the frames (GatewayHealth
+  // would have said 254).
+  EXPECT_EQ(static_cast<std::uint32_t>(counters[1].serial_lines_accepted -
+                                       counters[0].serial_lines_accepted),
+            20000u);
+  EXPECT_EQ(static_cast<std::uint16_t>(drops[1].can_frames_dropped - drops[0].can_frames_dropped),
+            15u);
 }
 
 }  // namespace

@@ -171,7 +171,9 @@ int main(int argc, char** argv) {
                  "gateway node id (decoding: only this node, default every node; DBC: default 0)");
   app.add_option("--base-id", base_id,
                  "base CAN ID (default 0x500, or 0x18FF4000 with --extended); hex with 0x");
-  app.add_flag("--extended", extended, "29-bit identifiers");
+  app.add_flag("--extended", extended,
+               "29-bit identifiers (GatewayCommand/Ack on Proprietary A 0xEF00 between the "
+               "gateway and any address; the DBC's tool is at 249)");
   app.add_option("--profile", profile,
                  "native (the native protocol), nmea2000 (NMEA 2000 PGNs and the gateway's "
                  "proprietary PGNs) or j1939 (65256 VDS, 61459 SSI, DM1/DM2 and the native "
@@ -187,7 +189,8 @@ int main(int argc, char** argv) {
                  "j1939): 61184 frames to it are commands, from it acks; j1939: the native "
                  "messages are decoded only from it; the DBC's gateway address");
   app.add_option("--tool-address", tool_address,
-                 "nmea2000, j1939: the service tool's address in the DBC (default 249)");
+                 "nmea2000, j1939, native with --extended: the service tool's address in the "
+                 "DBC (default 249)");
   CLI11_PARSE(app, argc, argv);
 
   if (profile == "j1939") {
@@ -256,12 +259,20 @@ int main(int argc, char** argv) {
     std::cerr << "compass-decode: --manufacturer-code needs --profile nmea2000\n";
     return 2;
   }
-  for (const char* profile_only : {"--gateway-address", "--tool-address"}) {
-    if (app.count(profile_only) > 0) {
-      std::cerr << "compass-decode: " << profile_only
-                << " needs --profile nmea2000 or --profile j1939\n";
-      return 2;
-    }
+  if (app.count("--gateway-address") > 0) {
+    std::cerr << "compass-decode: --gateway-address needs --profile nmea2000 or --profile j1939\n";
+    return 2;
+  }
+  // The native 29-bit DBC names one tool address in the command pair's identifiers.
+  if (app.count("--tool-address") > 0 && !extended) {
+    std::cerr << "compass-decode: --tool-address needs --extended, --profile nmea2000 or "
+                 "--profile j1939\n";
+    return 2;
+  }
+  if (app.count("--tool-address") == 0) tool_address = cgw::can::kDefaultToolAddress;
+  if (tool_address > cgw::can::kMaxExtendedNodeId) {
+    std::cerr << "compass-decode: addresses must be 0..253\n";
+    return 2;
   }
 
   cgw::can::IdScheme ids = cgw::can::default_scheme(extended);
@@ -279,11 +290,12 @@ int main(int argc, char** argv) {
   }
 
   if (print_dbc || !write_path.empty() || !check_path.empty()) {
-    return *dbc_action(print_dbc, write_path, check_path, cgw::can::dbc_text(ids), kNativeDbc);
+    return *dbc_action(print_dbc, write_path, check_path,
+                       cgw::can::dbc_text(ids, static_cast<std::uint8_t>(tool_address)),
+                       kNativeDbc);
   }
 
-  const cgw::can::DecodeOptions opt{ids, node_id < 0};
-  return decode_input(input, [&opt](const cgw::can::CandumpRecord& r) {
-    return cgw::can::describe_record(r, opt);
-  });
+  cgw::can::NativeFrameText text({ids, node_id < 0});
+  return decode_input(
+      input, [&text](const cgw::can::CandumpRecord& r) { return text.describe_record(r); });
 }

@@ -45,6 +45,8 @@ TEST(J1939Catalog, PgnsPrioritiesAndDirections) {
       {J1939MessageKind::calibration_status, 0xFF45, 6, J1939Direction::broadcast},
       {J1939MessageKind::calibration_result, 0xFF46, 6, J1939Direction::broadcast},
       {J1939MessageKind::gateway_health, 0xFF47, 6, J1939Direction::broadcast},
+      {J1939MessageKind::gateway_counters, 0xFF48, 6, J1939Direction::broadcast},
+      {J1939MessageKind::gateway_drops, 0xFF49, 6, J1939Direction::broadcast},
       {J1939MessageKind::gateway_command, 0xEF00, 6, J1939Direction::to_gateway},
       {J1939MessageKind::gateway_command_ack, 0xEF00, 6, J1939Direction::to_tool},
   };

@@ -40,6 +40,8 @@ MESSAGES = {
     "CalibrationStatus": (0x18FF4580, 0xFF45, 128, None, 6, 5000),
     "CalibrationResult": (0x18FF4680, 0xFF46, 128, None, 6, 0),
     "GatewayHealth": (0x18FF4780, 0xFF47, 128, None, 6, 1000),
+    "GatewayCounters": (0x18FF4880, 0xFF48, 128, None, 6, 1000),
+    "GatewayDrops": (0x18FF4980, 0xFF49, 128, None, 6, 1000),
     "GatewayCommand": (0x18EF80F9, 0xEF00, 249, 128, 6, 0),
     "GatewayCommandAck": (0x18EFF980, 0xEF00, 128, 249, 6, 0),
 }
@@ -52,6 +54,8 @@ SPNS = {
                                "RollAndPitchMeasurementLatency": 3327},
 }
 STANDARD_PGNS = (65256, 61459)
+# The native cumulative counters (wrapping; no not-available value).
+CUMULATIVE = {"GatewayCounters", "GatewayDrops"}
 OTHER_SOURCE = 0x23
 OTHER_PRIORITY = 7
 
@@ -82,10 +86,19 @@ def check_structure(db, failures):
         if frame.size != 8:
             failures.append(f"{name}: size {frame.size}")
         for s in frame.signals:
-            if not s.comment or "Not available: raw" not in s.comment:
-                failures.append(f"{name}.{s.name}: comment does not give the not-available value")
-            if not_available_raw(s) is None:
-                failures.append(f"{name}.{s.name}: no NotAvailable VAL_ entry")
+            if name in CUMULATIVE:
+                # Every raw value is a count: no not-available value, and the comment says so.
+                if not s.comment or "No not-available value" not in s.comment:
+                    failures.append(f"{name}.{s.name}: comment does not say it has no "
+                                    "not-available value")
+                if not_available_raw(s) is not None:
+                    failures.append(f"{name}.{s.name}: a NotAvailable VAL_ entry")
+            else:
+                if not s.comment or "Not available: raw" not in s.comment:
+                    failures.append(f"{name}.{s.name}: comment does not give the not-available "
+                                    "value")
+                if not_available_raw(s) is None:
+                    failures.append(f"{name}.{s.name}: no NotAvailable VAL_ entry")
             if not s.is_little_endian:
                 failures.append(f"{name}.{s.name}: not little-endian")
             expected_spn = SPNS.get(name, {}).get(s.name)

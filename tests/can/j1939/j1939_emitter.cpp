@@ -224,6 +224,18 @@ void native_messages(Emitter& e) {
          {"CanFramesDropped", sig(opt(g.can_frames_dropped))},
          {"CommandsRejected", sig(opt(g.commands_rejected))}});
 
+  // Cumulative counters: full width, the top value a count (no not-available value).
+  const GatewayCountersMsg counters{72000000, 0xFFFFFFFFu};
+  e.add("typical", J1939MessageKind::gateway_counters, native_payload(counters),
+        {{"SerialLinesAccepted", sig(counters.serial_lines_accepted)},
+         {"SerialLinesRejected", sig(counters.serial_lines_rejected)}});
+  const GatewayDropsMsg drops{1, 300, 0xFFFF, 2};
+  e.add("typical", J1939MessageKind::gateway_drops, native_payload(drops),
+        {{"CanRxDroppedKernel", sig(drops.can_rx_dropped_kernel)},
+         {"CommandsDroppedBudget", sig(drops.commands_dropped_budget)},
+         {"CanFramesDropped", sig(drops.can_frames_dropped)},
+         {"CommandsRejected", sig(drops.commands_rejected)}});
+
   const GatewayCommandMsg cmd{Opcode::set_declination, 12, -1250};
   e.add("typical", J1939MessageKind::gateway_command, native_payload(cmd),
         {{"Opcode", enum_sig(*cmd.opcode)},

@@ -79,7 +79,7 @@ TEST(N2kDbc, OtherAddressesAndManufacturerCode) {
 TEST(N2kDbc, NativeDbcIsUnchangedByTheGenericWriter) {
   // The native file is checked byte for byte by DbcDrift; here: it still says what it is.
   const std::string native = cgw::can::dbc_text(cgw::can::default_scheme(false));
-  EXPECT_EQ(native.rfind("VERSION \"compass-gateway native protocol 1\"", 0), 0u);
+  EXPECT_EQ(native.rfind("VERSION \"compass-gateway native protocol 2\"", 0), 0u);
   EXPECT_NE(native.find("BA_DEF_DEF_  \"VFrameFormat\" \"StandardCAN\";"), std::string::npos);
 }
 

@@ -62,6 +62,13 @@ CASES = [
     ("GatewayHealth", dict(Uptime=NA, SensorState=NA, BusState=NA, CalibrationFile=NA,
                            SerialLinesAccepted=NA,
                            SerialLinesRejected=NA, CanFramesDropped=NA, CommandsRejected=NA)),
+    # Cumulative counters: no not-available value, the top raw value is a count.
+    ("GatewayCounters", dict(SerialLinesAccepted=72000000, SerialLinesRejected=17)),
+    ("GatewayCounters", dict(SerialLinesAccepted=4294967295, SerialLinesRejected=0)),
+    ("GatewayDrops", dict(CanRxDroppedKernel=1, CommandsDroppedBudget=300, CanFramesDropped=0,
+                          CommandsRejected=2)),
+    ("GatewayDrops", dict(CanRxDroppedKernel=65535, CommandsDroppedBudget=0,
+                          CanFramesDropped=65535, CommandsRejected=65534)),
 ]
 
 
