@@ -137,6 +137,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   }
 
   const TransportCore& core() const noexcept { return core_; }
+  TransportClock::time_point receive_time() const noexcept { return receive_time_; }
 
   // ---- CanPort ---------------------------------------------------------------------------
   std::error_code write(const can_frame& f) noexcept override {
@@ -221,6 +222,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   void drain_receive_queue(std::uint64_t gen) {
     // One clock reading per turn: in UML a clock_gettime is a system call.
     const auto now = TransportClock::now();
+    receive_time_ = now;
     unsigned handled = 0;
     unsigned errors = 0;
     bool maybe_more = true;
@@ -450,6 +452,7 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   TransportClock::time_point timer_at_{};
   bool query_timer_armed_ = false;
   TransportClock::time_point query_timer_at_{};
+  TransportClock::time_point receive_time_{};
   BusState last_state_ = BusState::active;
 };
 
@@ -489,6 +492,9 @@ LinkState SocketCanTransport::link() const noexcept {
 }
 TransportCounters SocketCanTransport::counters() const noexcept {
   return impl_->core().counters();
+}
+TransportClock::time_point SocketCanTransport::receive_time() const noexcept {
+  return impl_->receive_time();
 }
 std::size_t SocketCanTransport::queued() const noexcept {
   return impl_->core().queued();

@@ -80,6 +80,10 @@ class SocketCanTransport {
   LinkState link() const noexcept;
   TransportCounters counters() const noexcept;
   std::size_t queued() const noexcept;
+  // Called from the frame handler: the steady time read once for the batch being delivered, so
+  // the handler need not read the clock per frame (inside UML every clock read is a system call,
+  // as costly as the receive itself). At most one receive turn (64 frames) old.
+  TransportClock::time_point receive_time() const noexcept;
 
  private:
   class Impl;

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+#include <set>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -235,13 +236,20 @@ TEST(LinkQuery, Vcan0IsKindVcanWithoutControllerStateAndAMissingIndexIsEnodev) {
 TEST(SocketCanTransport, ABurstOf200FramesArrivesInOrderWithTimestampsInFewCalls) {
   boost::asio::io_context io;
   std::vector<ReceivedFrame> got;
+  std::vector<TransportClock::time_point> batch_times;
+  SocketCanTransport* transport = nullptr;
   SocketCanTransport t(io.get_executor(), config({{0x100, CAN_SFF_MASK | CAN_EFF_FLAG}}),
-                       [&](const ReceivedFrame& f) { got.push_back(f); });
+                       [&](const ReceivedFrame& f) {
+                         got.push_back(f);
+                         batch_times.push_back(transport->receive_time());
+                       });
+  transport = &t;
   t.start();
   io.restart();
   io.run_for(20ms);  // start()'s posted work
   const auto calls_before = t.counters().receive_calls;
   Listener peer(io);
+  const auto steady_before = TransportClock::now();
   const auto before = std::chrono::system_clock::now();
   constexpr int kBurst = 200;  // fits the default receive buffer (about 270 frames on 6.1)
   for (int i = 0; i < kBurst; ++i) {
@@ -267,6 +275,12 @@ TEST(SocketCanTransport, ABurstOf200FramesArrivesInOrderWithTimestampsInFewCalls
     EXPECT_TRUE(f.from_local_host);
     EXPECT_FALSE(f.own_echo);
   }
+  // One clock reading per receive turn, handed to the frame handler.
+  EXPECT_GE(batch_times.front(), steady_before);
+  EXPECT_LE(batch_times.back(), TransportClock::now());
+  EXPECT_TRUE(std::is_sorted(batch_times.begin(), batch_times.end()));
+  EXPECT_LE(std::set<TransportClock::time_point>(batch_times.begin(), batch_times.end()).size(),
+            7u);
   const TransportCounters c = t.counters();
   EXPECT_EQ(c.frames_received, static_cast<std::uint64_t>(kBurst));
   EXPECT_EQ(c.rx_queue_overflow_drops, 0u);
