@@ -31,14 +31,23 @@ constexpr std::uint32_t u(auto pgn) {
   return static_cast<std::uint32_t>(pgn);
 }
 
+// The PGNs computed from each sample (tx_mode; J1939's default is the fixed schedule). Nominal
+// periods: J1939-71's 100 ms for 65256 and 61459, the native cycle times for the others.
+std::vector<DataTxEntry<std::uint32_t>> data_table(const GatewayConfig& c) {
+  const RateSettings& r = c.rates;
+  using namespace std::chrono_literals;
+  return {
+      {65256, period_of(c.j1939.vds_hz), 100ms},
+      {61459, period_of(c.j1939.ssi_hz), 100ms},
+      {0xFF40, period_of(r.compass_heading_hz), 100ms},
+      {0xFF41, period_of(r.compass_field_hz), 100ms},
+      {0xFF42, period_of(r.compass_field_raw_hz), 100ms, c.output.raw_field},
+  };
+}
+
 std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
   const RateSettings& r = c.rates;
   return {
-      {65256, period_of(c.j1939.vds_hz), true},
-      {61459, period_of(c.j1939.ssi_hz), true},
-      {0xFF40, period_of(r.compass_heading_hz), true},
-      {0xFF41, period_of(r.compass_field_hz), true},
-      {0xFF42, period_of(r.compass_field_raw_hz), c.output.raw_field},
       {0xFF47, period_of(r.gateway_health_hz), true},
       // Cumulative counters: once a second whatever [rates] says, so that 16-bit differences of
       // consecutive frames stay exact (docs/can-protocol.md "Counters").
@@ -74,6 +83,7 @@ J1939Profile::J1939Profile(const GatewayConfig& config, const ProfileContext& co
           .candidates = nm::kJ1939SelfConfigurable,
           .accept_commanded_address = config.j1939.accept_commanded_address}),
       tx_(tx_table(config), start),
+      data_(tx_mode_of(config), data_table(config), start),
       outputs_(config.output.heading_reference) {}
 
 std::vector<std::uint32_t> J1939Profile::j1939_receive_pgns() const {
@@ -187,8 +197,16 @@ void J1939Profile::on_request(std::uint32_t pgn, std::uint8_t requester, std::ui
   send_pgn(pgn, last_snapshot_ ? *last_snapshot_ : empty, requester, now, out);
 }
 
-void J1939Profile::on_sample(const CarrierOutputs& o, Clock::time_point, ProfileOutput&) {
+void J1939Profile::on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) {
   if (o.pitch_deg) pitch_rate_.add(*o.pitch_deg, o.sample_time);
+  if (data_.mode() != TxMode::on_sample || !claimer_.may_send_data()) return;
+  // A sample was just processed: the sensor is live, whatever the last tick's snapshot said.
+  sample_ = o;
+  outputs_.update(o);
+  GatewaySnapshot g = last_snapshot_ ? *last_snapshot_ : GatewaySnapshot{};
+  g.latest = &sample_;
+  g.sensor_state = o.device_alarm ? can::SensorState::device_alarm : can::SensorState::ok;
+  data_.on_sample(now, [&](std::uint32_t pgn) { send_pgn(pgn, g, j::kGlobalAddress, now, out); });
 }
 
 void J1939Profile::update_faults(const GatewaySnapshot& g, ProfileOutput& out) {
@@ -232,7 +250,11 @@ void J1939Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Prof
   run_claimer(nm::Tick{}, now, out);
   const auto due = tx_.due(now);
   if (g.latest && *g.latest) outputs_.update(**g.latest);
-  if (!claimer_.may_send_data()) return;
+  const bool may_send = claimer_.may_send_data();  // the schedule runs on; nothing leaves unclaimed
+  data_.on_tick(now, [&](std::uint32_t pgn) {
+    if (may_send) send_pgn(pgn, g, j::kGlobalAddress, now, out);
+  });
+  if (!may_send) return;
   for (std::uint32_t pgn : due)
     send_pgn(pgn, g, j::kGlobalAddress, now, out);
 }
@@ -350,7 +372,7 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
 }
 
 Clock::time_point J1939Profile::next_wakeup() const noexcept {
-  const Clock::time_point t = tx_.next_deadline();
+  const Clock::time_point t = std::min(tx_.next_deadline(), data_.next_wakeup());
   const auto c = claimer_.next_wakeup();
   return c && *c < t ? *c : t;
 }

@@ -26,6 +26,7 @@
 #include "can/j1939/j1939_message.hpp"
 #include "can/netmgmt/address_claimer.hpp"
 #include "gateway/config/gateway_config.hpp"
+#include "gateway/pipeline/data_tx.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/rate_of_turn.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
@@ -94,7 +95,9 @@ class J1939Profile final : public NetworkProfile {
   std::uint64_t name_;
   std::uint32_t stale_days_;
   can::netmgmt::AddressClaimer claimer_;
-  BasicTxSchedule<std::uint32_t> tx_;
+  BasicTxSchedule<std::uint32_t> tx_;  // health, counters, DM1; the data PGNs are data_'s
+  BasicDataTx<std::uint32_t> data_;
+  std::optional<CarrierOutputs> sample_;  // the sample being sent on arrival
   OutputMessages outputs_;
   RateOfTurn pitch_rate_;
   DtcTracker dtcs_;

@@ -16,12 +16,21 @@ Clock::duration catalog_period(can::MessageKind kind) noexcept {
   return std::chrono::milliseconds(can::message_spec(kind).cycle_time_ms);
 }
 
+// The data messages: sent on sample or on the schedule (tx_mode), at most at their rate.
+std::vector<DataTxEntry<can::MessageKind>> data_table(const GatewayConfig& c) {
+  const RateSettings& r = c.rates;
+  using K = can::MessageKind;
+  return {
+      {K::compass_heading, period_of(r.compass_heading_hz), catalog_period(K::compass_heading)},
+      {K::compass_field, period_of(r.compass_field_hz), catalog_period(K::compass_field)},
+      {K::compass_field_raw, period_of(r.compass_field_raw_hz),
+       catalog_period(K::compass_field_raw), c.output.raw_field},
+  };
+}
+
 std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
   const RateSettings& r = c.rates;
   return {
-      {can::MessageKind::compass_heading, period_of(r.compass_heading_hz), true},
-      {can::MessageKind::compass_field, period_of(r.compass_field_hz), true},
-      {can::MessageKind::compass_field_raw, period_of(r.compass_field_raw_hz), c.output.raw_field},
       {can::MessageKind::gateway_health, period_of(r.gateway_health_hz), true},
       // Cumulative counters at their catalog cycle (1 s) whatever [rates] says: the 16-bit drop
       // counts are differenced modulo 2^16, exact only for frames a few seconds apart.
@@ -94,6 +103,7 @@ SessionEvent session_event(const can::CommandDecode& d) noexcept {
 NativeProfile::NativeProfile(const GatewayConfig& config, Clock::time_point start)
     : ids_(id_scheme(config.can)),
       tx_(tx_table(config), start),
+      data_(tx_mode_of(config), data_table(config), start),
       outputs_(config.output.heading_reference) {}
 
 std::vector<can_filter> NativeProfile::receive_filters() const {
@@ -122,19 +132,36 @@ std::optional<std::uint16_t> NativeProfile::answer_source(
   return kUnaddressedSource;
 }
 
+void NativeProfile::send_data(can::MessageKind k, can::SensorState state, ProfileOutput& out) {
+  switch (k) {
+    case can::MessageKind::compass_heading:
+      out.send(can::encode(outputs_.heading(state), ids_), can::TxClass::periodic);
+      break;
+    case can::MessageKind::compass_field:
+      out.send(can::encode(outputs_.field(), ids_), can::TxClass::periodic);
+      break;
+    case can::MessageKind::compass_field_raw:
+      out.send(can::encode(outputs_.field_raw(), ids_), can::TxClass::periodic);
+      break;
+    default:
+      break;
+  }
+}
+
+void NativeProfile::on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) {
+  if (data_.mode() != TxMode::on_sample) return;
+  outputs_.update(o);
+  // A sample was just processed: the sensor is live, whatever the link machine last said.
+  const can::SensorState state =
+      o.device_alarm ? can::SensorState::device_alarm : can::SensorState::ok;
+  data_.on_sample(now, [&](can::MessageKind k) { send_data(k, state, out); });
+}
+
 void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
   if (g.latest && *g.latest) outputs_.update(**g.latest);
+  data_.on_tick(now, [&](can::MessageKind k) { send_data(k, g.sensor_state, out); });
   for (can::MessageKind k : tx_.due(now)) {
     switch (k) {
-      case can::MessageKind::compass_heading:
-        out.send(can::encode(outputs_.heading(g.sensor_state), ids_), can::TxClass::periodic);
-        break;
-      case can::MessageKind::compass_field:
-        out.send(can::encode(outputs_.field(), ids_), can::TxClass::periodic);
-        break;
-      case can::MessageKind::compass_field_raw:
-        out.send(can::encode(outputs_.field_raw(), ids_), can::TxClass::periodic);
-        break;
       case can::MessageKind::gateway_health:
         send_health(g, out);
         break;
@@ -151,7 +178,7 @@ void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Pro
 }
 
 Clock::time_point NativeProfile::next_wakeup() const noexcept {
-  return tx_.next_deadline();
+  return std::min(tx_.next_deadline(), data_.next_wakeup());
 }
 
 void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {

@@ -10,6 +10,7 @@
 
 #include "can/id_scheme.hpp"
 #include "gateway/config/gateway_config.hpp"
+#include "gateway/pipeline/data_tx.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
 #include "gateway/profiles/network_profile.hpp"
@@ -26,7 +27,7 @@ class NativeProfile final : public NetworkProfile {
   void start(Clock::time_point now, ProfileOutput& out) override;
   void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) override;
   std::optional<std::uint16_t> answer_source(const can::ReceivedFrame& f) const noexcept override;
-  void on_sample(const CarrierOutputs&, Clock::time_point, ProfileOutput&) override {}
+  void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) override;
   void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
   Clock::time_point next_wakeup() const noexcept override;
   void on_ack(const SendAck& a, ProfileOutput& out) override;
@@ -38,9 +39,12 @@ class NativeProfile final : public NetworkProfile {
 
  private:
   void send_health(const GatewaySnapshot& g, ProfileOutput& out);
+  // CompassHeading, CompassField or CompassFieldRaw, fresh or not-available.
+  void send_data(can::MessageKind k, can::SensorState state, ProfileOutput& out);
 
   can::IdScheme ids_;
-  TxSchedule tx_;
+  TxSchedule tx_;  // health and counters; the data messages are data_'s
+  BasicDataTx<can::MessageKind> data_;
   OutputMessages outputs_;
   HealthCounts health_;
   // 29-bit: the sender of the command the session answers next. The session answers each

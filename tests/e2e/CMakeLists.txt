@@ -24,3 +24,9 @@ foreach(scenario E2eJ1939AddressClaim E2eJ1939DataAndDbc E2eJ1939Dm1Bam)
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e_j1939} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()
+
+# A hostile or busy bus (issue 11): a flood on the command ID as fast as one process can send,
+# with the heading rate, acks, drops, CPU and log lines reported (docs/PERFORMANCE.md).
+cgw_add_vcan_script_test(e2e_E2eCommandFlood
+  COMMAND /usr/bin/python3 -u ${CMAKE_CURRENT_SOURCE_DIR}/test_flood_e2e.py -v E2eCommandFlood
+  TIMEOUT 400 LABELS e2e)

@@ -113,6 +113,72 @@ TEST(NativeProfile, NotAvailableIsNotOkInTheFirstHeading) {
   EXPECT_FALSE(h->heading_deg);
 }
 
+namespace on_sample {
+
+std::vector<cgw::can::CompassHeadingMsg> headings(const ProfileOutput& out,
+                                                  const cgw::can::IdScheme& ids) {
+  std::vector<cgw::can::CompassHeadingMsg> v;
+  for (const auto& f : out.frames)
+    if (auto d = cgw::can::decode<cgw::can::CompassHeadingMsg>(f.frame, ids)) v.push_back(*d);
+  return v;
+}
+
+cgw::gateway::CarrierOutputs sample_at(Clock::time_point t, double heading_deg) {
+  cgw::gateway::CarrierOutputs o;
+  o.sample_time = t;
+  o.heading_deg = heading_deg;
+  return o;
+}
+
+// Issue 12: with the fixed schedule a sample waited 0 to one period for its tick (p50 55 ms at
+// 10 Hz input). On sample (the native default) it goes out with the call that brought it.
+TEST(NativeProfile, SendOnSampleSendsTheSamplesFramesAtOnce) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest = sample_at(t0 + 37ms, 123.4);
+  ProfileOutput out;
+  p.on_sample(*latest, t0 + 37ms, out);
+  const auto h = headings(out, p.ids());
+  ASSERT_EQ(h.size(), 1u);
+  ASSERT_TRUE(h[0].heading_deg);
+  EXPECT_NEAR(*h[0].heading_deg, 123.4, 0.01);
+  EXPECT_EQ(h[0].sensor_state, cgw::can::SensorState::ok);
+  // Nothing more for this sample at the next wakeups before the liveness period.
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.sensor_state = cgw::can::SensorState::ok;
+  ProfileOutput tick;
+  p.on_tick(g, t0 + 100ms, tick);
+  EXPECT_TRUE(headings(tick, p.ids()).empty()) << "no repeat, no tick of its own";
+  // No sample for 1.5 nominal periods: a not-available frame says the gateway is alive.
+  EXPECT_LE(p.next_wakeup(), t0 + 37ms + 150ms);
+  ProfileOutput live;
+  p.on_tick(g, t0 + 37ms + 150ms, live);
+  const auto na = headings(live, p.ids());
+  ASSERT_EQ(na.size(), 1u);
+  EXPECT_FALSE(na[0].heading_deg);
+}
+
+TEST(NativeProfile, ScheduleModeWaitsForTheTick) {
+  GatewayConfig c;
+  c.rates.tx_mode = cgw::gateway::TxMode::schedule;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest = sample_at(t0 + 37ms, 10.0);
+  ProfileOutput out;
+  p.on_sample(*latest, t0 + 37ms, out);
+  EXPECT_TRUE(headings(out, p.ids()).empty());
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.sensor_state = cgw::can::SensorState::ok;
+  ProfileOutput tick;
+  p.on_tick(g, t0 + 100ms, tick);
+  const auto h = headings(tick, p.ids());
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_TRUE(h[0].heading_deg);
+}
+
+}  // namespace on_sample
+
 GatewayConfig extended_config(std::uint8_t node) {
   GatewayConfig c;
   c.can.extended_ids = true;

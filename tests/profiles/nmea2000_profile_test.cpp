@@ -209,6 +209,7 @@ TEST_F(Nmea2000ProfileTest, AHigherNameIsAnsweredWithOurClaimAndWeKeepSending) {
 
 TEST_F(Nmea2000ProfileTest, FramesOfOneSampleShareTheirSid) {
   config_.nmea2000.attitude_hz = 10.0;
+  config_.rates.tx_mode = cgw::gateway::TxMode::schedule;  // on sample: the next test
   Nmea2000Profile p = claimed();
   ProfileOutput ignored;
   p.on_sample(sample(10.0, t0 + 300ms), t0 + 300ms, ignored);
@@ -268,6 +269,7 @@ TEST_F(Nmea2000ProfileTest, ReferenceAndVariationSayWhatIsTrue) {
 }
 
 TEST_F(Nmea2000ProfileTest, AStaleSensorSendsNotAvailable) {
+  config_.rates.tx_mode = cgw::gateway::TxMode::schedule;  // a tick after the sample
   Nmea2000Profile p = claimed();
   ProfileOutput ignored;
   p.on_sample(sample(10.0, t0 + 300ms), t0 + 300ms, ignored);
@@ -428,6 +430,32 @@ TEST_F(Nmea2000ProfileTest, ACommandFloodIsBudgetedBySenderAnswerSourceNamesIt) 
   EXPECT_FALSE(p.answer_source(frame(claim_from(0x50, 1234))));
   Nmea2000Profile unclaimed(config_, context_, t0);
   EXPECT_FALSE(unclaimed.answer_source(frame(command(0x22, 35, 6, 1)))) << "no address yet";
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 12: on sample (the NMEA 2000 default) the PGNs of one sample leave with it, sharing its
+// SID; without a sample, not-available at the nominal period keeps the node visibly alive.
+TEST_F(Nmea2000ProfileTest, SendOnSampleSendsTheSamplesPgnsAtOnceWithOneSid) {
+  config_.nmea2000.attitude_hz = 10.0;
+  Nmea2000Profile p = claimed();
+  ProfileOutput out;
+  p.on_sample(sample(10.0, t0 + 300ms), t0 + 300ms, out);
+  const auto h = decoded<n2k::VesselHeading>(out);
+  const auto a = decoded<n2k::Attitude>(out);
+  ASSERT_EQ(h.size(), 1u);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_TRUE(h[0].message.heading_rad);
+  EXPECT_NEAR(*h[0].message.heading_rad, 10.0 * M_PI / 180.0, 1e-4);
+  ASSERT_TRUE(h[0].message.sid);
+  EXPECT_EQ(h[0].message.sid, a[0].message.sid);
+  ProfileOutput quiet;
+  p.on_tick(snapshot(), t0 + 300ms + 150ms, quiet);
+  const auto na = decoded<n2k::VesselHeading>(quiet);
+  ASSERT_EQ(na.size(), 1u);
+  EXPECT_FALSE(na[0].message.heading_rad);
 }
 
 }  // namespace
