@@ -98,6 +98,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
           io_.get_executor(), tc, [self](const can::ReceivedFrame& f) { self->on_frame(f); },
           [self](can::BusState s) { self->on_bus_state(s); });
       can_->start();
+      log_bus_state_source();
     }
 
     serial::ReaderCallbacks cb;
@@ -204,7 +205,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   // A frame that asks for an answer first passes its sender's budget: over it, the frame costs
   // this check and a counter (summarised in the log), not a decode, an ack and a log line.
   void on_frame(const can::ReceivedFrame& rf) {
-    const auto now = Clock::now();
+    const auto now = can_->receive_time();  // one clock reading per receive turn, not per frame
     if (const auto src = profile_->answer_source(rf); src && !budget_.admit(*src, now)) return;
     profiles::ProfileOutput out;
     profile_->on_frame(rf, now, out);
@@ -217,6 +218,21 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     profiles::ProfileOutput out;
     profile_->on_j1939(m, now, out);
     perform(out);
+  }
+
+  // Once at start: what BusState can be believed on this interface (issue 11, item 4).
+  void log_bus_state_source() {
+    const auto report = can_->interface_report();
+    const std::string kind = report ? std::string(report->kind()) : std::string("unknown");
+    if (can_->bus_state_source() == can::BusStateSource::interface) {
+      log_->info("CAN {}: kind {}, bus state from the interface ({})", config_.can.interface, kind,
+                 report && report->can_state ? can::can_state_name(*report->can_state) : "?");
+    } else {
+      log_->info(
+          "CAN {}: kind {}, bus state from the link only (no controller state; error "
+          "frames are counted, not believed)",
+          config_.can.interface, kind);
+    }
   }
 
   void on_bus_state(can::BusState s) {

@@ -30,3 +30,7 @@ endforeach()
 cgw_add_vcan_script_test(e2e_E2eCommandFlood
   COMMAND /usr/bin/python3 -u ${CMAKE_CURRENT_SOURCE_DIR}/test_flood_e2e.py -v E2eCommandFlood
   TIMEOUT 400 LABELS e2e)
+# Alone on the machine: the flood takes the CPU it can get, and so would a second UML instance.
+if(TEST e2e_E2eCommandFlood)
+  set_tests_properties(e2e_E2eCommandFlood PROPERTIES RUN_SERIAL TRUE)
+endif()
