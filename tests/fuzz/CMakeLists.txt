@@ -32,6 +32,8 @@ cgw_add_fuzz_target(fuzz_n2k_fast_packet LIBS cgw::nmea2000 cgw_frame_text)
 cgw_add_fuzz_target(fuzz_j1939_payload LIBS cgw::j1939)
 cgw_add_fuzz_target(fuzz_j1939_frames LIBS cgw::j1939 cgw_frame_text)
 cgw_add_fuzz_target(fuzz_candump_line LIBS cgw::can cgw_frame_text)
+# The kernel's rtnetlink answer about the CAN interface (bus state).
+cgw_add_fuzz_target(fuzz_netlink_link_reply LIBS cgw::can)
 # Files: the calibration file, compass-calibrate's CSV, the TOML configuration; the simulator.
 cgw_add_fuzz_target(fuzz_calibration_file LIBS cgw::gateway_core nlohmann_json::nlohmann_json)
 cgw_add_fuzz_target(fuzz_calibration_csv LIBS cgw::compass_calibrate_core)

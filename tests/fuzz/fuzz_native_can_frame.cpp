@@ -60,6 +60,8 @@ void decode_all(const can_frame& f, const IdScheme& ids) {
   decode_and_reencode<CalibrationStatusMsg>(f, ids);
   decode_and_reencode<CalibrationResultMsg>(f, ids);
   decode_and_reencode<GatewayHealthMsg>(f, ids);
+  decode_and_reencode<GatewayCountersMsg>(f, ids);
+  decode_and_reencode<GatewayDropsMsg>(f, ids);
 
   // The gateway's receive path: a command is ok (with a sequence) or malformed, and only an ok
   // one is a GatewayCommandMsg.
