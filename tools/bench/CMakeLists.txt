@@ -16,3 +16,7 @@ target_link_libraries(calib_bench PRIVATE cgw::calib benchmark::benchmark cgw::w
 add_executable(compass_calibrate_bench compass_calibrate_bench.cpp)
 target_link_libraries(compass_calibrate_bench PRIVATE cgw::compass_calibrate_core
                                               benchmark::benchmark cgw::warnings)
+
+# latency/: the end-to-end latency and throughput harness (C programs + run.py under vcan-run);
+# not Google Benchmark, see latency/README.md.
+add_subdirectory(latency)
