@@ -84,8 +84,13 @@ def make_duts(args):
     duts = [Dut("null", "null forwarder", null, every),
             Dut("gateway", "gateway (defaults)", gw([]), every)]
     if has_tx_mode:
+        # On sample, a message still goes out at most at its rate: at 100 Hz input the rate is
+        # raised to 100 Hz too, or the mode would decimate to 10 Hz by design.
         duts.append(Dut("gateway-on-sample", "gateway --tx-mode on-sample",
-                        gw(["--tx-mode", "on-sample"]), every))
+                        gw(["--tx-mode", "on-sample"]), {"10hz", "flood"}))
+        duts.append(Dut("gateway-on-sample-hr100",
+                        "gateway --tx-mode on-sample --heading-rate 100",
+                        gw(["--tx-mode", "on-sample", "--heading-rate", "100"]), {"100hz"}))
         duts.append(Dut("gateway-hr100", "gateway --tx-mode schedule --heading-rate 100",
                         gw(["--tx-mode", "schedule", "--heading-rate", "100"]), {"100hz"}))
     else:
@@ -624,13 +629,14 @@ def summarise(results, duts, scenarios, label):
                 f"| {fmt(v['bus_lines_per_s'], ',.0f')} "
                 f"| {fmt(hwm and hwm / 1024, '.1f')} "
                 f"| {ratio(hwm, floor and floor['vm_hwm_kib'])} |")
-    out += ["", "Latencies: pooled over the repeats (flood: medians of the repeats; mostly the wait "
-            "in the pty's full buffer), the last --tail s of each run left out. Feeder late: how "
-            "far behind its schedule the feeder wrote, worst of the repeats; UML stood still that "
-            "long (the host's load), so a max or p99 near it is a stall, not the DUT. "
-            "Flood: median and best over all bursts; "
-            "paired: median (range) over the bursts of DUT ÷ the null forwarder's burst of the "
-            "same round; best ÷ best: the least disturbed bursts of each.",
+    out += ["",
+            "Latencies: pooled over the repeats (flood: medians of the repeats; mostly the wait in "
+            "the pty's full buffer), the last --tail s of each run left out. Feeder late: how far "
+            "behind its schedule the feeder wrote, worst of the repeats; UML stood still that long "
+            "(the host's load), so a max or p99 near it is a stall, not the DUT. Flood: median and "
+            "best over all bursts; paired: median (range) over the bursts of DUT ÷ the null "
+            "forwarder's burst of the same round; best ÷ best: the least disturbed bursts of "
+            "each.",
             "Issue 12's targets, as ratios to the null forwarder of the same run: p50 ≤ 2×, "
             "p99 ≤ 3×, flood throughput ≥ 0.8×, CPU per line ≤ 1.5×; 100 % of the lines on "
             "the bus at 100 Hz in on-sample mode; VmHWM ≤ 8 MiB."]
@@ -661,7 +667,7 @@ def main():
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--scenarios", default=",".join(SCENARIOS))
     ap.add_argument("--duts", help="comma-separated subset of gateway,gateway-on-sample,"
-                    "gateway-hr100 (the null forwarder always runs)")
+                    "gateway-on-sample-hr100,gateway-hr100 (the null forwarder always runs)")
     ap.add_argument("--gateway-arg", action="append", default=[],
                     help="extra argument for every gateway run (repeat the option)")
     ap.add_argument("--flood-seconds", type=float, default=1.0, help="length of a flood burst")
