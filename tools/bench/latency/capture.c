@@ -177,8 +177,9 @@ int main(int argc, char** argv) {
       recs[count++] = (struct record){
           .t_ns = t_ns,
           .can_id = (uint16_t)(f->can_id & CAN_SFF_MASK),
-          .heading_raw = f->can_dlc >= 2 ? (uint16_t)(f->data[0] | (f->data[1] << 8)) : 0xFFFF,
-          .counter = f->can_dlc >= 8 ? f->data[7] : 0xFF};
+          // Cast the whole conditional: its type is int (gcc -Wconversion under sanitizers).
+          .heading_raw = (uint16_t)(f->can_dlc >= 2 ? (f->data[0] | (f->data[1] << 8)) : 0xFFFF),
+          .counter = (uint8_t)(f->can_dlc >= 8 ? f->data[7] : 0xFF)};
     }
   }
 
