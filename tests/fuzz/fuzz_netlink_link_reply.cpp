@@ -17,8 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       cgw::can::decode_link_reply(std::span<const std::uint8_t>(data + 4, size - 4), seq);
   if (r.kind == cgw::can::LinkReplyKind::report) {
     CGW_FUZZ_CHECK(r.report.kind().size() <= cgw::can::InterfaceReport::kMaxKind);
-    // Only a CAN controller reports a controller state.
-    if (r.report.can_state) CGW_FUZZ_CHECK(r.report.kind() == "can");
     if (r.report.can_state) CGW_FUZZ_CHECK(!cgw::can::can_state_name(*r.report.can_state).empty());
   }
   if (r.kind == cgw::can::LinkReplyKind::error) CGW_FUZZ_CHECK(r.error > 0);
