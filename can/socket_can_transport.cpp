@@ -136,6 +136,14 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     return r;
   }
 
+  std::size_t send(std::span<const TxFrame> frames, TransportClock::time_point now) noexcept {
+    std::size_t refused = 0;
+    for (const TxFrame& f : frames)
+      if (core_.push(f.frame, f.cls) == PushResult::refused) ++refused;
+    if (!stopped_ && !frames.empty()) service(now);
+    return refused;
+  }
+
   const TransportCore& core() const noexcept { return core_; }
   TransportClock::time_point receive_time() const noexcept { return receive_time_; }
 
@@ -145,6 +153,36 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
     if (n < 0) return last_errno();
     if (static_cast<std::size_t>(n) != sizeof f) return std::make_error_code(std::errc::io_error);
     return {};
+  }
+
+  // One sendmmsg for the whole run. It reports an error only when the first message fails; after
+  // a partial send the error is lost, so the rest is tried again to learn it (or send it).
+  BatchWriteResult write_batch(std::span<const TxFrame> frames) noexcept override {
+    std::array<mmsghdr, TransportCore::kMaxBatch> msgs{};
+    std::array<iovec, TransportCore::kMaxBatch> iov{};
+    const std::size_t n = std::min(frames.size(), msgs.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      // sendmmsg does not write through iov_base; the cast only drops const.
+      iov[i].iov_base = const_cast<can_frame*>(&frames[i].frame);
+      iov[i].iov_len = sizeof(can_frame);
+      msgs[i].msg_hdr.msg_iov = &iov[i];
+      msgs[i].msg_hdr.msg_iovlen = 1;
+    }
+    BatchWriteResult r;
+    while (r.sent < n) {
+      const int k = ::sendmmsg(socket_.native_handle(), msgs.data() + r.sent,
+                               static_cast<unsigned>(n - r.sent), MSG_DONTWAIT);
+      if (k < 0) {
+        r.error = last_errno();
+        return r;
+      }
+      if (k == 0) {  // not documented to happen; never spin
+        r.error = std::make_error_code(std::errc::io_error);
+        return r;
+      }
+      r.sent += static_cast<std::size_t>(k);
+    }
+    return r;
   }
 
   LinkState probe_link() noexcept override {
@@ -350,9 +388,10 @@ class SocketCanTransport::Impl final : public CanPort, public std::enable_shared
   }
 
   // Let the core act, then arrange the wakeup it asks for and report a changed bus state.
-  void service() {
+  void service() { service(TransportClock::now()); }
+  void service(TransportClock::time_point now) {
     if (stopped_) return;
-    const Wakeup w = core_.service(*this, TransportClock::now());
+    const Wakeup w = core_.service(*this, now);
     switch (w.kind) {
       case Wakeup::Kind::idle:
         break;
@@ -477,6 +516,11 @@ void SocketCanTransport::drain(std::chrono::milliseconds limit,
 }
 PushResult SocketCanTransport::send(const can_frame& f, TxClass cls) noexcept {
   return impl_->send(f, cls);
+}
+
+std::size_t SocketCanTransport::send(std::span<const TxFrame> frames,
+                                     TransportClock::time_point now) noexcept {
+  return impl_->send(frames, now);
 }
 BusState SocketCanTransport::bus_state() const noexcept {
   return impl_->core().bus_state();

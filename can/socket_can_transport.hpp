@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,10 @@ class SocketCanTransport {
 
   // Queue a frame and send what can be sent now.
   PushResult send(const can_frame& f, TxClass cls) noexcept;
+  // Queue a sample's frames and send them with one system call (sendmmsg), `now` being the
+  // caller's reading of TransportClock (the sample's), so sending reads no clock of its own.
+  // Returns how many were refused (the queue full of must-deliver frames).
+  std::size_t send(std::span<const TxFrame> frames, TransportClock::time_point now) noexcept;
 
   BusState bus_state() const noexcept;
   // interface: BusState is the controller's own state (IFLA_CAN_STATE), error frames only make

@@ -110,15 +110,15 @@ Wakeup TransportCore::pump(CanPort& port, TransportClock::time_point now,
                            bool link_just_came_up) noexcept {
   bool stale_error_consumed = false;
   while (!queue_.empty()) {
-    const TxQueue::Entry& e = queue_.front();
-    const std::error_code ec = port.write(e.frame);
-    if (!ec) {
-      ++counters_.sent;
+    const BatchWriteResult r = port.write_batch(queue_.front_run(kMaxBatch));
+    if (r.sent > 0) {
+      counters_.sent += r.sent;
       enobufs_delay_ = timings_.enobufs_retry_initial;
-      queue_.pop_front();
-      continue;
+      queue_.pop_front(r.sent);
     }
-    switch (classify_send_error(ec)) {
+    if (!r.error) continue;
+    const TxQueue::Entry& e = queue_.front();  // the frame that failed
+    switch (classify_send_error(r.error)) {
       case SendErrorClass::retry_later:
         ++counters_.enobufs;
         retry_at_ = now + enobufs_delay_;

@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <system_error>
 
 #include <linux/can.h>
@@ -39,12 +40,31 @@ namespace cgw::can {
 
 using TransportClock = std::chrono::steady_clock;
 
+// What a batch send did: the first `sent` frames went out; when that is fewer than all, `error`
+// is why the next one did not.
+struct BatchWriteResult {
+  std::size_t sent = 0;
+  std::error_code error{};
+};
+
 // The I/O the core asks for.
 class CanPort {
  public:
   virtual ~CanPort() = default;
   // One non-blocking send of one frame: {} or the errno as a std::error_code.
   virtual std::error_code write(const can_frame& f) noexcept = 0;
+  // Non-blocking sends of the frames in order, stopping at the first that fails. The default is
+  // write() per frame; a socket sends them with one sendmmsg, so a sample's frames cost one
+  // system call.
+  virtual BatchWriteResult write_batch(std::span<const TxFrame> frames) noexcept {
+    BatchWriteResult r;
+    for (const TxFrame& f : frames) {
+      r.error = write(f.frame);
+      if (r.error) break;
+      ++r.sent;
+    }
+    return r;
+  }
   // Is the interface up, down, or gone (deleted, or recreated under a new index)?
   virtual LinkState probe_link() noexcept = 0;
   // Close the socket, open a new one, set its options, bind it to the interface again.
@@ -121,6 +141,8 @@ SendErrorClass classify_send_error(std::error_code ec) noexcept;
 
 class TransportCore {
  public:
+  static constexpr std::size_t kMaxBatch = 16;  // frames per CanPort::write_batch (sendmmsg)
+
   static constexpr unsigned kQueryFailuresBeforeLinkOnly = 3;
 
   TransportCore(std::size_t tx_capacity, TransportTimings timings);

@@ -36,8 +36,9 @@ PushResult TxQueue::push(const can_frame& f, TxClass cls) noexcept {
   return result;
 }
 
-void TxQueue::pop_front() noexcept {
-  if (!entries_.empty()) entries_.erase(entries_.begin());
+void TxQueue::pop_front(std::size_t n) noexcept {
+  const auto k = static_cast<std::ptrdiff_t>(std::min(n, entries_.size()));
+  entries_.erase(entries_.begin(), entries_.begin() + k);
 }
 
 }  // namespace cgw::can

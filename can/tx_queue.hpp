@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <linux/can.h>
@@ -27,6 +28,12 @@ enum class PushResult : std::uint8_t {
   refused,                // full of must-deliver frames: the frame is NOT queued
 };
 
+// A frame to send and how much it matters.
+struct TxFrame {
+  can_frame frame;
+  TxClass cls;
+};
+
 struct TxQueueCounters {
   std::uint64_t replaced = 0;  // stale periodic frames overwritten
   std::uint64_t evicted = 0;   // periodic frames dropped to make room
@@ -36,10 +43,7 @@ struct TxQueueCounters {
 
 class TxQueue {
  public:
-  struct Entry {
-    can_frame frame;
-    TxClass cls;
-  };
+  using Entry = TxFrame;
 
   explicit TxQueue(std::size_t capacity);
 
@@ -48,7 +52,12 @@ class TxQueue {
   std::size_t size() const noexcept { return entries_.size(); }
   std::size_t capacity() const noexcept { return capacity_; }
   const Entry& front() const noexcept { return entries_.front(); }
-  void pop_front() noexcept;
+  // The next frames to send, in order (at most `n`): one batch for the socket.
+  std::span<const Entry> front_run(std::size_t n) const noexcept {
+    return {entries_.data(), n < entries_.size() ? n : entries_.size()};
+  }
+  void pop_front() noexcept { pop_front(1); }
+  void pop_front(std::size_t n) noexcept;
   const TxQueueCounters& counters() const noexcept { return counters_; }
 
  private:

@@ -124,8 +124,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
                config_.can.interface, profile_->describe());
     {
       profiles::ProfileOutput out;
-      profile_->start(Clock::now(), out);
-      perform(out);
+      const auto now = Clock::now();
+      profile_->start(now, out);
+      perform(out, now);
     }
     arm_tx();
     run_session(Tick{});
@@ -175,7 +176,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     // line once they have grown.
     sample_out_.clear();
     profile_->on_sample(out, out.sample_time, sample_out_);
-    perform(sample_out_);
+    perform(sample_out_, out.sample_time);
     if (profile_->next_wakeup() < tx_armed_at_) arm_tx();  // a held sample, due earlier
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
       sensor_output_ = kind;
@@ -209,7 +210,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     if (const auto src = profile_->answer_source(rf); src && !budget_.admit(*src, now)) return;
     profiles::ProfileOutput out;
     profile_->on_frame(rf, now, out);
-    perform(out);
+    perform(out, now);
   }
 
   void on_j1939(const can::j1939::J1939Message& m) {
@@ -217,7 +218,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     if (const auto src = profile_->answer_source(m); src && !budget_.admit(*src, now)) return;
     profiles::ProfileOutput out;
     profile_->on_j1939(m, now, out);
-    perform(out);
+    perform(out, now);
   }
 
   // Once at start: what BusState can be believed on this interface (issue 11, item 4).
@@ -269,19 +270,19 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
                 a.sequence ? *a.sequence : 255, static_cast<int>(a.result));
     profiles::ProfileOutput out;
     profile_->on_ack(a, out);
-    perform(out);
+    perform(out, Clock::now());
   }
 
   void do_action(const PublishStatus& a) {
     profiles::ProfileOutput out;
     profile_->on_status(a, out);
-    perform(out);
+    perform(out, Clock::now());
   }
 
   void do_action(const PublishResult& a) {
     profiles::ProfileOutput out;
     profile_->on_result(a, out);
-    perform(out);
+    perform(out, Clock::now());
   }
 
   void do_action(const StartCompute& a) {
@@ -381,9 +382,10 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   // --- the profile ---------------------------------------------------------------------------
   // Performs what the profile asked for: frames, session events (commands from the bus), an
   // address to keep across restarts, log lines.
-  void perform(profiles::ProfileOutput& out) {
-    for (const profiles::OutgoingFrame& f : out.frames)
-      if (can_) can_->send(f.frame, f.cls);
+  // `now` is the caller's clock reading (for a sample, its read's): the frames go to the socket
+  // in one batch without another clock read.
+  void perform(profiles::ProfileOutput& out, Clock::time_point now) {
+    if (can_) can_->send(out.frames, now);
     if (j1939_) {
       for (std::uint8_t address : out.j1939_claims)
         j1939_->claim(address);
@@ -423,7 +425,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
       const auto now = Clock::now();
       const profiles::GatewaySnapshot g = self->snapshot();
       self->profile_->on_tick(g, now, out);
-      self->perform(out);
+      self->perform(out, now);
       self->log_summaries(g, now);
       self->arm_tx();
     });

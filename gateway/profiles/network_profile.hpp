@@ -35,10 +35,9 @@ namespace cgw::gateway::profiles {
 
 using Clock = std::chrono::steady_clock;
 
-struct OutgoingFrame {
-  can_frame frame{};
-  can::TxClass cls = can::TxClass::periodic;
-};
+// A raw frame and its class: the transport's own type, so a sample's frames go to the socket
+// as they are, in one batch.
+using OutgoingFrame = can::TxFrame;
 
 // What the gateway knows at an instant, for the periodic messages. Counters are cumulative since
 // start-up (each profile reports them the way its network expects).

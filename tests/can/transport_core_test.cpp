@@ -172,6 +172,74 @@ TEST(TransportCore, WouldBlockWaitsForWritability) {
   EXPECT_EQ(port.written.size(), 1u);
 }
 
+// A port that sends batches the way sendmmsg does: the first `accept` frames of a call, then the
+// error of the next one. The sample path hands the socket all of a sample's frames at once.
+class BatchPort : public FakePort {
+ public:
+  std::vector<std::size_t> batch_sizes;                         // frames offered per call
+  std::deque<std::pair<std::size_t, std::error_code>> results;  // per call; empty = all sent
+
+  BatchWriteResult write_batch(std::span<const TxFrame> frames) noexcept override {
+    batch_sizes.push_back(frames.size());
+    BatchWriteResult r{frames.size(), {}};
+    if (!results.empty()) {
+      r = {std::min(results.front().first, frames.size()), results.front().second};
+      results.pop_front();
+    }
+    for (std::size_t i = 0; i < r.sent; ++i)
+      written.push_back(frames[i].frame);
+    return r;
+  }
+};
+
+TEST(TransportCore, QueuedFramesGoToThePortInOneBatch) {
+  TransportCore core(32, kTimings);
+  BatchPort port;
+  for (canid_t id = 0x500; id < 0x514; ++id)
+    core.push(frame(id, 1), TxClass::periodic);
+  EXPECT_EQ(core.service(port, t0).kind, Wakeup::Kind::idle);
+  ASSERT_EQ(port.batch_sizes.size(), 2u);
+  EXPECT_EQ(port.batch_sizes[0], TransportCore::kMaxBatch);
+  EXPECT_EQ(port.batch_sizes[1], 20u - TransportCore::kMaxBatch);
+  EXPECT_EQ(port.written.size(), 20u);
+  EXPECT_EQ(core.counters().sent, 20u);
+  EXPECT_EQ(port.writes, 0) << "no single-frame writes";
+}
+
+TEST(TransportCore, APartialBatchKeepsTheUnsentFramesInOrder) {
+  TransportCore core(8, kTimings);
+  BatchPort port;
+  core.push(frame(0x500, 1), TxClass::periodic);
+  core.push(frame(0x501, 1), TxClass::periodic);
+  core.push(frame(0x540, 7), TxClass::must_deliver);
+  port.results = {{1, err(std::errc::resource_unavailable_try_again)}};
+  EXPECT_EQ(core.service(port, t0).kind, Wakeup::Kind::when_writable);
+  EXPECT_EQ(core.counters().sent, 1u);
+  EXPECT_EQ(core.counters().would_block, 1u);
+  EXPECT_EQ(core.queued(), 2u);
+  core.on_writable();
+  EXPECT_EQ(core.service(port, t0 + 1ms).kind, Wakeup::Kind::idle);
+  ASSERT_EQ(port.written.size(), 3u);
+  EXPECT_EQ(port.written[1].can_id, 0x501u);
+  EXPECT_EQ(port.written[2].can_id, 0x540u);
+  EXPECT_EQ(core.counters().sent, 3u);
+}
+
+TEST(TransportCore, AFatalErrorInABatchDropsOnlyTheFrameThatFailed) {
+  TransportCore core(8, kTimings);
+  BatchPort port;
+  core.push(frame(0x500, 1), TxClass::periodic);
+  core.push(frame(0x540, 7), TxClass::must_deliver);
+  core.push(frame(0x501, 1), TxClass::periodic);
+  port.results = {{1, err(std::errc::invalid_argument)}};
+  EXPECT_EQ(core.service(port, t0).kind, Wakeup::Kind::idle);
+  ASSERT_EQ(port.written.size(), 2u);
+  EXPECT_EQ(port.written[0].can_id, 0x500u);
+  EXPECT_EQ(port.written[1].can_id, 0x501u);
+  EXPECT_EQ(core.counters().send_errors, 1u);
+  EXPECT_EQ(core.counters().must_deliver_failed, 1u);
+}
+
 TEST(TransportCore, NetworkDownKeepsQueueProbesAndResumes) {
   TransportCore core(4, kTimings);
   FakePort port;
