@@ -3,10 +3,14 @@
 // keeps the message's long-run rate at or below `max_rate`, and when nothing fresh arrives for
 // a nominal period a not-available frame still goes out, so receivers keep seeing liveness.
 //
-// The cap is the generic cell rate algorithm with a burst of two: a sample is sent at once if it
-// conforms, else it is held and sent when it does; a newer sample replaces a held one (the latest
-// wins, as decimation should). The burst of two absorbs the compass's own jitter: a 10 Hz device
-// whose lines come 95 and 105 ms apart, capped at 10 Hz, still has every line sent on arrival.
+// The cap is the generic cell rate algorithm: a sample is sent at once if it conforms, else it is
+// held and sent when it does; a newer sample replaces a held one (the latest wins, as decimation
+// should). Its burst tolerance is one period or 100 ms, whichever is longer: a burst of two at
+// 10 Hz, of eleven at 100 Hz. That absorbs the compass's own jitter (a 10 Hz device whose lines
+// come 95 and 105 ms apart, capped at 10 Hz, still has every line sent on arrival) and a stall of
+// the reader of up to 100 ms (the lines queued meanwhile arrive in one read and all go out, issue
+// 12's 100 % at 100 Hz), while over any window W no more than (W + tolerance) × rate + 1 frames
+// leave. 100 ms of frames at the maximum rate (100 Hz) is 1.4 ms of a 1 Mbit/s bus.
 // Liveness: the first not-available frame one and a half nominal periods after the last frame
 // (a late sample is not pre-empted by its own not-available frame), then one per nominal period.
 // Pure: `now` is injected; no allocation.
@@ -30,6 +34,7 @@ class OnSampleTx {
 
   OnSampleTx(OnSampleTxSettings s, Clock::time_point start) noexcept
       : min_interval_(std::max(s.min_interval, Clock::duration::zero())),
+        tolerance_(std::max(min_interval_, kBurstWindow)),
         liveness_(std::max(s.nominal, min_interval_)),
         tat_(start),
         last_sent_(start) {}
@@ -55,13 +60,15 @@ class OnSampleTx {
   }
 
   Clock::time_point next_wakeup() const noexcept {
-    return pending_ ? tat_ - min_interval_ : liveness_deadline();
+    return pending_ ? tat_ - tolerance_ : liveness_deadline();
   }
 
   bool holding() const noexcept { return pending_; }
 
  private:
-  bool conforms(Clock::time_point now) const noexcept { return now >= tat_ - min_interval_; }
+  static constexpr Clock::duration kBurstWindow = std::chrono::milliseconds(100);
+
+  bool conforms(Clock::time_point now) const noexcept { return now >= tat_ - tolerance_; }
   void sent(Clock::time_point now, bool fresh) noexcept {
     tat_ = std::max(tat_, now) + min_interval_;
     pending_ = false;
@@ -74,6 +81,7 @@ class OnSampleTx {
   }
 
   Clock::duration min_interval_;
+  Clock::duration tolerance_;  // how far ahead of the cap a frame may be: the burst
   Clock::duration liveness_;
   Clock::time_point tat_;  // theoretical arrival time of the next conforming frame
   Clock::time_point last_sent_;

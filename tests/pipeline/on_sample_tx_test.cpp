@@ -75,4 +75,37 @@ TEST(OnSampleTx, ACapBelowTheNominalRateStretchesLiveness) {
   EXPECT_EQ(tx.next_wakeup(), t0 + 1500ms) << "never above the cap";
 }
 
+// Issue 12's 100 Hz run on sample with a 100 Hz cap put 1 line of 1725 off the bus: after a
+// stall of the host the lines queued meanwhile came in one read, the third of them was held by
+// a burst of two and replaced by the next line before it conformed. A stall of up to 100 ms now
+// passes whole.
+TEST(OnSampleTx, LinesQueuedDuringAStallOfTheReaderAllGoOutAtTheCap) {
+  OnSampleTx tx({.min_interval = 10ms, .nominal = 10ms}, t0);
+  auto t = t0;
+  for (int i = 0; i < 100; ++i, t += 10ms)
+    ASSERT_TRUE(tx.on_sample(t)) << "steady line " << i;
+  // 90 ms of nothing, then the 9 lines written meanwhile and the one due now, in one read.
+  t += 90ms;
+  for (int i = 0; i < 10; ++i)
+    EXPECT_TRUE(tx.on_sample(t)) << "queued line " << i;
+  for (int i = 0; i < 100; ++i) {
+    t += 10ms;
+    EXPECT_TRUE(tx.on_sample(t)) << "line " << i << " after the stall";
+  }
+}
+
+TEST(OnSampleTx, TheBurstToleranceDoesNotRaiseTheLongRunRate) {
+  OnSampleTx tx({.min_interval = 10ms, .nominal = 10ms}, t0);
+  int sent = 0;
+  auto t = t0;
+  const auto end = t0 + 10s;
+  for (; t < end; t += 1ms) {  // 1 kHz into a 100 Hz cap
+    while (tx.next_wakeup() <= t)
+      if (tx.due(tx.next_wakeup())) ++sent;
+    if (tx.on_sample(t)) ++sent;
+  }
+  EXPECT_GE(sent, 1000);
+  EXPECT_LE(sent, 1000 + 11) << "(10 s + 100 ms) x 100 Hz + 1";
+}
+
 }  // namespace
