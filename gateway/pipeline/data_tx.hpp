@@ -49,8 +49,7 @@ class BasicDataTx {
   // liveness frames).
   template <class Send>
   void on_tick(Clock::time_point now, Send&& send) {
-    for (const Key& k : schedule_.due(now))
-      send(k);
+    schedule_.for_each_due(now, send);
     for (Gate& g : gates_) {
       if (now >= g.tx.next_wakeup() && g.tx.due(now)) send(g.kind);
     }

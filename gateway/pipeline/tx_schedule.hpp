@@ -35,15 +35,22 @@ class BasicTxSchedule {
     }
   }
 
-  // The messages due at `now`, in table order; their deadlines advance.
-  std::vector<Key> due(Clock::time_point now) {
-    std::vector<Key> out;
+  // Calls send(key) for each message due at `now`, in table order; their deadlines advance.
+  // A callback rather than a list: it runs on every tick, and the tick allocates nothing.
+  template <class Send>
+  void for_each_due(Clock::time_point now, Send&& send) {
     for (Entry& e : entries_) {
       if (now < e.next) continue;
-      out.push_back(e.spec.kind);
       e.next += e.spec.period;
       if (e.next <= now) e.next = now + e.spec.period;  // stalled for more than a period: no burst
+      send(e.spec.kind);
     }
+  }
+
+  // The same as a list (tests, and callers off the per-tick path).
+  std::vector<Key> due(Clock::time_point now) {
+    std::vector<Key> out;
+    for_each_due(now, [&out](const Key& k) { out.push_back(k); });
     return out;
   }
 

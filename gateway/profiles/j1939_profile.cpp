@@ -248,15 +248,15 @@ void J1939Profile::update_faults(const GatewaySnapshot& g, ProfileOutput& out) {
 void J1939Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
   last_snapshot_ = g;
   run_claimer(nm::Tick{}, now, out);
-  const auto due = tx_.due(now);
   if (g.latest && *g.latest) outputs_.update(**g.latest);
   const bool may_send = claimer_.may_send_data();  // the schedule runs on; nothing leaves unclaimed
   data_.on_tick(now, [&](std::uint32_t pgn) {
     if (may_send) send_pgn(pgn, g, j::kGlobalAddress, now, out);
   });
-  if (!may_send) return;
-  for (std::uint32_t pgn : due)
-    send_pgn(pgn, g, j::kGlobalAddress, now, out);
+  // The schedule's deadlines advance whether or not we may send.
+  tx_.for_each_due(now, [&](std::uint32_t pgn) {
+    if (may_send) send_pgn(pgn, g, j::kGlobalAddress, now, out);
+  });
 }
 
 void J1939Profile::send(std::uint32_t pgn, std::uint8_t priority, std::uint8_t destination,

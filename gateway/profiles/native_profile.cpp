@@ -160,7 +160,7 @@ void NativeProfile::on_sample(const CarrierOutputs& o, Clock::time_point now, Pr
 void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
   if (g.latest && *g.latest) outputs_.update(**g.latest);
   data_.on_tick(now, [&](can::MessageKind k) { send_data(k, g.sensor_state, out); });
-  for (can::MessageKind k : tx_.due(now)) {
+  tx_.for_each_due(now, [&](can::MessageKind k) {
     switch (k) {
       case can::MessageKind::gateway_health:
         send_health(g, out);
@@ -174,7 +174,7 @@ void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Pro
       default:
         break;
     }
-  }
+  });
 }
 
 Clock::time_point NativeProfile::next_wakeup() const noexcept {

@@ -319,14 +319,14 @@ void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point now,
 void Nmea2000Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
   last_snapshot_ = g;
   run_claimer(nm::Tick{}, now, out);
-  const auto due = tx_.due(now);
   const bool may_send = claimer_.may_send_data();  // the schedule runs on; nothing leaves unclaimed
   data_.on_tick(now, [&](std::uint32_t pgn) {
     if (may_send) send_pgn(pgn, g, nm::kGlobalAddress, now, out);
   });
-  if (!may_send) return;
-  for (std::uint32_t pgn : due)
-    send_pgn(pgn, g, nm::kGlobalAddress, now, out);
+  // The schedule's deadlines advance whether or not we may send.
+  tx_.for_each_due(now, [&](std::uint32_t pgn) {
+    if (may_send) send_pgn(pgn, g, nm::kGlobalAddress, now, out);
+  });
 }
 
 void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::uint8_t to,

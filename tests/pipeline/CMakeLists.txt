@@ -7,3 +7,11 @@ cgw_add_unit_test(pipeline_test
           real_lines_test.cpp on_sample_tx_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/serial/test_pty.cpp
   LIBS cgw::gateway util)
+
+# Counts allocations on the per-line path with a replaced global operator new: an executable of
+# its own, and not where AddressSanitizer replaces the allocator.
+if(NOT CGW_SANITIZERS MATCHES "address")
+  cgw_add_unit_test(per_line_allocation_test
+    SOURCES per_line_allocation_test.cpp
+    LIBS cgw::gateway)
+endif()
