@@ -5,6 +5,8 @@
 // as a made-up number.
 #pragma once
 
+#include <compare>
+#include <cstdint>
 #include <optional>
 
 #include <Eigen/Core>
@@ -14,8 +16,19 @@
 
 namespace cgw::gateway {
 
+// Which sample outputs came from, in the order they came: its arrival, then the reader's number
+// for the lines of one read (they share one clock reading). "Fresh" means a greater key.
+struct SampleKey {
+  serial::Clock::time_point time{};
+  std::uint64_t number = 0;
+  friend auto operator<=>(const SampleKey&, const SampleKey&) = default;
+};
+
 struct CarrierOutputs {
   serial::Clock::time_point sample_time{};
+  std::uint64_t sample_number = 0;  // CompassSample::number
+
+  SampleKey key() const noexcept { return {sample_time, sample_number}; }
 
   std::optional<double> heading_deg;  // carrier x axis, [0, 360), w.r.t. `reference`
   can::HeadingReference reference = can::HeadingReference::magnetic;  // of heading_deg

@@ -39,10 +39,10 @@ can::SensorState OutputMessages::truthful(can::SensorState state) noexcept {
   const bool live = state == can::SensorState::ok || state == can::SensorState::device_alarm;
   if (!live) {
     awaiting_sample_ = true;
-    stale_until_ = latest_ ? std::optional(latest_->sample_time) : std::nullopt;
+    stale_until_ = latest_ ? std::optional(latest_->key()) : std::nullopt;
     return state;
   }
-  if (awaiting_sample_ && latest_ && (!stale_until_ || latest_->sample_time > *stale_until_)) {
+  if (awaiting_sample_ && latest_ && (!stale_until_ || latest_->key() > *stale_until_)) {
     awaiting_sample_ = false;
   }
   return awaiting_sample_ ? can::SensorState::no_data : state;
@@ -51,8 +51,8 @@ can::SensorState OutputMessages::truthful(can::SensorState state) noexcept {
 const CarrierOutputs* OutputMessages::take_fresh(can::MessageKind kind) noexcept {
   if (!latest_) return nullptr;
   auto& used = last_used_[index(kind)];
-  if (used && *used >= latest_->sample_time) return nullptr;
-  used = latest_->sample_time;
+  if (used && *used >= latest_->key()) return nullptr;
+  used = latest_->key();
   return &*latest_;
 }
 

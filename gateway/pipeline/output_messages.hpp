@@ -64,8 +64,8 @@ class OutputMessages {
   std::optional<CarrierOutputs> latest_;
   // The sensor was not live and nothing newer than `stale_until_` has arrived since.
   bool awaiting_sample_ = true;
-  std::optional<serial::Clock::time_point> stale_until_;
-  std::array<std::optional<serial::Clock::time_point>, can::kMessageKindCount> last_used_{};
+  std::optional<SampleKey> stale_until_;
+  std::array<std::optional<SampleKey>, can::kMessageKindCount> last_used_{};
   std::array<std::uint8_t, can::kMessageKindCount> counters_{};
 };
 

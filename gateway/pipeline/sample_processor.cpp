@@ -57,6 +57,7 @@ CarrierOutputs SampleProcessor::process(const serial::CompassSample& s) const no
   using serial::DeviceStatus;
   CarrierOutputs out;
   out.sample_time = s.arrival;
+  out.sample_number = s.number;
   out.reference = settings_.reference;
   out.compensated = calibrated_;
   out.device_alarm = has(s.status, DeviceStatus::heading_alarm) ||

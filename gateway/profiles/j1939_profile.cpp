@@ -298,8 +298,8 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
     if (!sensor_live(g.sensor_state) || !g.latest || !*g.latest) return nullptr;
     const CarrierOutputs& o = **g.latest;
     auto& used = last_used_[slot];
-    if (used && *used >= o.sample_time) return nullptr;
-    used = o.sample_time;
+    if (used && *used >= o.key()) return nullptr;
+    used = o.key();
     return &o;
   };
   switch (pgn) {

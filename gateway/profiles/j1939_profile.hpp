@@ -104,7 +104,7 @@ class J1939Profile final : public NetworkProfile {
   std::uint64_t frames_dropped_seen_ = 0;
   bool dropped_seen_valid_ = false;
   HealthCounts health_;
-  std::array<std::optional<Clock::time_point>, 2> last_used_{};  // VDS, SSI: freshness
+  std::array<std::optional<SampleKey>, 2> last_used_{};  // VDS, SSI: freshness
   std::uint8_t reply_to_ = 0xFF;
   std::optional<PublishStatus> last_status_;
   std::optional<PublishResult> last_result_;

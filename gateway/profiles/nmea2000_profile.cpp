@@ -293,15 +293,15 @@ const CarrierOutputs* Nmea2000Profile::take_fresh(std::uint32_t pgn,
   // A stale or disconnected sensor must not look live, whatever was cached.
   if (!sensor_live(g.sensor_state)) return nullptr;
   auto& used = last_used_[slot(pgn)];
-  if (used && *used >= o.sample_time) return nullptr;
-  used = o.sample_time;
+  if (used && *used >= o.key()) return nullptr;
+  used = o.key();
   return &o;
 }
 
 void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point now,
                                 ProfileOutput& out) {
   sid_ = sid_sample_ ? static_cast<std::uint8_t>(sid_ >= 252 ? 0 : sid_ + 1) : std::uint8_t{0};
-  sid_sample_ = o.sample_time;
+  sid_sample_ = o.key();
   if (o.heading_deg) {
     if (rate_reference_ != o.reference) rate_of_turn_.reset();
     rate_reference_ = o.reference;
@@ -333,7 +333,7 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
                                Clock::time_point now, ProfileOutput& out) {
   if (!claimer_.may_send_data()) return;
   const auto sid_for = [this](const CarrierOutputs* o) -> std::optional<std::uint8_t> {
-    if (!o || !sid_sample_ || *sid_sample_ != o->sample_time) return std::nullopt;
+    if (!o || !sid_sample_ || *sid_sample_ != o->key()) return std::nullopt;
     return sid_;
   };
   switch (pgn) {

@@ -92,8 +92,8 @@ class Nmea2000Profile final : public NetworkProfile {
 
   // SID: one per sample, 0..252 then 0; the PGNs computed from one sample carry the same.
   std::uint8_t sid_ = 0;
-  std::optional<Clock::time_point> sid_sample_;
-  std::array<std::optional<Clock::time_point>, 8> last_used_{};
+  std::optional<SampleKey> sid_sample_;
+  std::array<std::optional<SampleKey>, 8> last_used_{};
 
   std::uint8_t heartbeat_sequence_ = 0;
   std::uint8_t reply_to_ = 0xFF;  // source address of the command being answered

@@ -73,6 +73,9 @@ class SourceId {
 
 struct CompassSample {
   Clock::time_point arrival{};
+  // The reader's count of the samples it delivered (from 1; 0 = not from a reader). The lines of
+  // one read share its one clock reading, so `arrival` alone does not tell two samples apart.
+  std::uint64_t number = 0;
 
   // The compass's own attitude of its SENSOR frame (it knows nothing of the mounting error).
   std::optional<double> heading_sensor_deg;  // [0, 360), clockwise from north

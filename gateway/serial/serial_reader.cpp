@@ -238,8 +238,8 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   }
 
   void handle_line(std::string_view line, Clock::time_point now) {
-    const ParseResult result = parse_line(config.parser, line, now);
-    if (const auto* s = std::get_if<CompassSample>(&result)) {
+    ParseResult result = parse_line(config.parser, line, now);
+    if (auto* s = std::get_if<CompassSample>(&result)) {
       const HeadingSourceLock::Verdict v = heading_lock.admit(*s);
       if (v.event && cb.on_heading_source && !stopped) cb.on_heading_source(*v.event);
       if (!v.use) {
@@ -247,6 +247,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
         return;
       }
       AtomicCounters::bump(counters.lines_accepted);
+      s->number = ++samples_delivered;
       if (has_measurement(*s)) feed(LinkEvent::valid_sample, now);
       if (cb.on_sample && !stopped) cb.on_sample(*s);  // on_state may have stopped us
     } else if (const auto* r = std::get_if<Rejection>(&result)) {
@@ -359,6 +360,7 @@ struct SerialReader::Impl : std::enable_shared_from_this<Impl> {
   LineFramer framer;
   // Kept across reconnects: the instruments on a multiplexed line stay the same.
   HeadingSourceLock heading_lock;
+  std::uint64_t samples_delivered = 0;  // CompassSample::number of the last one
   std::unique_ptr<DevicePathWatch> watch;
   // Sized for bursts: a flooded line or a driver's buffered backlog is taken in few reads.
   std::array<char, 4096> rx{};

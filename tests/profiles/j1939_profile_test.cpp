@@ -335,4 +335,25 @@ TEST_F(J1939ProfileTest, SendOnSampleIsAvailableButNotTheDefault) {
   EXPECT_TRUE(find(out, 0xFF40)) << "the native heading too";
 }
 
+// Two lines of one read share its clock reading; on sample each is its own fresh sample.
+TEST_F(J1939ProfileTest, TwoLinesOfOneReadEachGoOutWithTheirHeading) {
+  config_.rates.tx_mode = cgw::gateway::TxMode::on_sample;
+  config_.j1939.vds_hz = 100.0;
+  J1939Profile p = claimed();
+  ProfileOutput out;
+  sample(45.0, t0 + 300ms);
+  latest_->sample_number = 3;
+  p.on_sample(*latest_, t0 + 300ms, out);
+  sample(46.0, t0 + 300ms);
+  latest_->sample_number = 4;
+  p.on_sample(*latest_, t0 + 300ms, out);
+  std::vector<double> bearings;
+  for (const auto& m : out.j1939_messages)
+    if (m.pgn == 65256)
+      if (auto v = j::decode_vehicle_direction_speed(m.payload()); v && v->compass_bearing_deg)
+        bearings.push_back(*v->compass_bearing_deg);
+  ASSERT_EQ(bearings.size(), 2u);
+  EXPECT_NEAR(bearings[1], 46.0, 0.01);
+}
+
 }  // namespace

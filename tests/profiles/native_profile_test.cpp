@@ -159,6 +159,27 @@ TEST(NativeProfile, SendOnSampleSendsTheSamplesFramesAtOnce) {
   EXPECT_FALSE(na[0].heading_deg);
 }
 
+// Issue 12's harness at 100 Hz: two lines that came in one read share its one clock reading, and
+// the second went out as not-available (freshness was told by the sample time alone). The
+// reader's sample number tells them apart.
+TEST(NativeProfile, TwoLinesOfOneReadEachGoOutWithTheirHeading) {
+  GatewayConfig c;
+  c.rates.compass_heading_hz = 100;
+  NativeProfile p(c, t0);
+  auto first = sample_at(t0 + 37ms, 10.0);
+  first.sample_number = 41;
+  auto second = sample_at(t0 + 37ms, 10.5);
+  second.sample_number = 42;
+  ProfileOutput out;
+  p.on_sample(first, t0 + 37ms, out);
+  p.on_sample(second, t0 + 37ms, out);
+  const auto h = headings(out, p.ids());
+  ASSERT_EQ(h.size(), 2u);
+  ASSERT_TRUE(h[0].heading_deg && h[1].heading_deg);
+  EXPECT_NEAR(*h[0].heading_deg, 10.0, 0.01);
+  EXPECT_NEAR(*h[1].heading_deg, 10.5, 0.01);
+}
+
 TEST(NativeProfile, ScheduleModeWaitsForTheTick) {
   GatewayConfig c;
   c.rates.tx_mode = cgw::gateway::TxMode::schedule;

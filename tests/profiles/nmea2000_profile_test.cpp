@@ -414,6 +414,24 @@ TEST_F(Nmea2000ProfileTest, TheDefaultUniqueNumberIsStableAndDependsOnTheIdentit
   EXPECT_NE(a, c);
 }
 
+// Two lines of one read share its clock reading; each is its own sample (its own SID and value).
+TEST_F(Nmea2000ProfileTest, TwoLinesOfOneReadEachGoOutWithTheirHeading) {
+  config_.nmea2000.heading_hz = 100.0;
+  Nmea2000Profile p = claimed();
+  ProfileOutput out;
+  CarrierOutputs a = sample(10.0, t0 + 300ms);
+  a.sample_number = 7;
+  CarrierOutputs b = sample(11.0, t0 + 300ms);
+  b.sample_number = 8;
+  p.on_sample(a, t0 + 300ms, out);
+  p.on_sample(b, t0 + 300ms, out);
+  const auto h = decoded<n2k::VesselHeading>(out);
+  ASSERT_EQ(h.size(), 2u);
+  ASSERT_TRUE(h[0].message.heading_rad && h[1].message.heading_rad);
+  EXPECT_NEAR(*h[1].message.heading_rad, 11.0 * M_PI / 180.0, 1e-4);
+  EXPECT_NE(h[0].message.sid, h[1].message.sid);
+}
+
 }  // namespace
 
 namespace {
