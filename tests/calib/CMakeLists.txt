@@ -15,3 +15,5 @@ cgw_add_script_test(calib_compass_calibrate_cli
           $<TARGET_FILE:compass-calibrate> ${PROJECT_SOURCE_DIR}/tests/data/calib
   LABELS calib)
 cgw_add_unit_test(calib_method_comparison_test SOURCES method_comparison_test.cpp LIBS cgw::calib)
+cgw_add_unit_test(calib_candump_reader_test SOURCES candump_reader_test.cpp
+                  LIBS cgw::compass_calibrate_core)

@@ -216,6 +216,32 @@ class ExactMessages(unittest.TestCase):
 
 
 class Plot(unittest.TestCase):
+    def test_candump_log_is_detected_and_read(self):
+        # The CSV's samples as CompassFieldRaw frames (0.01 uT, the wire's resolution) of node 0.
+        j_csv = json.loads(run(data("example_swing.csv"))[1])
+        with open(data("example_swing.csv")) as f:
+            rows = [line.strip().split(",") for line in f if line.strip() and line[0] != "#"]
+        head = rows[0]
+        ix = [head.index(k) for k in ("mx", "my", "mz")]
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "swing.log")
+            with open(path, "w") as f:
+                for i, r in enumerate(rows[1:]):
+                    raw = [round(float(r[k]) * 100) & 0xFFFF for k in ix]
+                    data_hex = b"".join(v.to_bytes(2, "little") for v in raw).hex().upper()
+                    f.write(f"({1000 + 0.1 * i:.6f}) can0 520#{data_hex}{i % 255:02X}FF\n")
+                    f.write(f"({1000 + 0.1 * i:.6f}) can0 500#0000000000000000\n")
+            rc, out, err = run("-v", path)
+            self.assertEqual(rc, 0, err)
+            self.assertIn(f"{len(rows) - 1} CompassFieldRaw samples of node 0", err)
+            j = json.loads(out)
+            self.assertEqual(j["samples"], j_csv["samples"])
+            self.assertAlmostEqual(j["alpha_deg"], j_csv["alpha_deg"], delta=0.01)
+            # Another node has no frames in this log.
+            rc, _, err = run("--node-id", "1", path)
+            self.assertEqual(rc, 2)
+            self.assertIn("no CompassFieldRaw frames of node 1", err)
+
     def test_plot_is_well_formed_svg_with_the_panels(self):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "out.svg")
@@ -226,7 +252,10 @@ class Plot(unittest.TestCase):
             text = " ".join(t.text or "" for t in root.iter() if t.tag.endswith("text"))
             for needle in ("Z against X", "Z against Y", "Components before compensation",
                            "Components after compensation", "Result", "good", "X (uT)",
-                           "time (s)"):
+                           "time (s)", "Against heading, before (sensor frame)",
+                           "Against heading, after (body frame)",
+                           "Body Y against X, ellipse",
+                           "Deviation, residual", "heading (\u00b0)"):
                 self.assertIn(needle, text)
 
 

@@ -17,15 +17,30 @@
 
 #include "calib/estimate.hpp"
 #include "calib/units.hpp"
+#include "can/id_scheme.hpp"
+#include "tools/calibration-plot/svg_plot.hpp"
+#include "tools/compass-calibrate/candump_reader.hpp"
 #include "tools/compass-calibrate/csv_reader.hpp"
 #include "tools/compass-calibrate/result_json.hpp"
-#include "tools/compass-calibrate/svg_plot.hpp"
 
 namespace {
 
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitRejected = 3;
+
+// The first line that is neither blank nor a '#' comment (candump -L or a CSV header).
+std::string first_text_line(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) {
+      continue;
+    }
+    return line;
+  }
+  return {};
+}
 
 // Issue 12 (100k rows in 120 ms): the run touches some 30 MB once (the samples, the estimator's
 // copies of them) and exits, and the first touch of each fresh 4 KiB page was a page fault:
@@ -69,7 +84,9 @@ int main(int argc, char** argv) {
   bool verbose = false;
   std::string plot;
   std::string field_unit = "input units";
-  app.add_option("input", input, "CSV file with a header row (mx,my,mz required), or - for stdin")
+  app.add_option("input", input,
+                 "CSV file with a header row (mx,my,mz required), a candump -L log, or - for "
+                 "stdin")
       ->required();
   app.add_option("--method", method_name, "estimator: plane (one-step TLS, default) or paper")
       ->check(CLI::IsMember({"plane", "paper"}));
@@ -87,8 +104,19 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-invalid", skip_invalid,
                "skip malformed rows (counted in skipped_rows) instead of failing");
   app.add_option("--plot", plot, "write an SVG figure of the data and the result to FILE.svg");
-  app.add_option("--field-unit", field_unit, "unit of mx,my,mz for the plot's axis labels, e.g. uT")
+  auto* field_unit_opt = app.add_option("--field-unit", field_unit,
+                                        "unit of mx,my,mz for the plot's axis labels, e.g. uT")
+                             ->capture_default_str();
+  bool candump = false;
+  int node_id = 0;
+  bool extended_ids = false;
+  app.add_flag("--candump", candump,
+               "the input is a candump -L log: its CompassFieldRaw frames are the samples "
+               "(detected by itself when the first line is a candump -L frame)");
+  app.add_option("--node-id", node_id, "candump log: the gateway's node id")
+      ->check(CLI::Range(0, int{cgw::can::kMaxExtendedNodeId}))
       ->capture_default_str();
+  app.add_flag("--extended-ids", extended_ids, "candump log: the gateway used 29-bit IDs");
   app.add_flag("-v,--verbose", verbose, "human-readable summary and every skipped row on stderr");
   try {
     app.parse(argc, argv);
@@ -102,8 +130,45 @@ int main(int argc, char** argv) {
   }
   opts.method = *method_from_string(method_name);
 
+  if (!extended_ids && node_id > cgw::can::kMaxStandardNodeId) {
+    std::cerr << "compass-calibrate: --node-id " << node_id << " needs --extended-ids\n";
+    return kExitBadInput;
+  }
+  if (!candump) {
+    candump =
+        input == "-" ? std::cin.peek() == '(' : cli::looks_like_candump_log(first_text_line(input));
+  }
   cli::CsvResult csv;
-  if (input == "-") {
+  if (candump) {
+    const auto ids = cgw::can::default_scheme(extended_ids, static_cast<std::uint8_t>(node_id));
+    cli::CandumpSwing swing;
+    if (input == "-") {
+      swing = cli::read_candump_swing(std::cin, ids);
+    } else {
+      std::ifstream f(input);
+      if (!f) {
+        std::cerr << "compass-calibrate: cannot open '" << input << "': " << std::strerror(errno)
+                  << "\n";
+        return kExitBadInput;
+      }
+      swing = cli::read_candump_swing(f, ids);
+    }
+    if (verbose) {
+      std::cerr << "compass-calibrate: candump log: " << swing.data.samples.size()
+                << " CompassFieldRaw samples of node " << node_id << ", " << swing.data.skipped_rows
+                << " not available, " << swing.other_frames << " other frames, " << swing.unparsable
+                << " unparsable lines\n";
+    }
+    if (swing.data.samples.empty()) {
+      std::cerr << "compass-calibrate: " << input << ": no CompassFieldRaw frames of node "
+                << node_id << (extended_ids ? " (29-bit IDs)" : " (11-bit IDs)") << " in "
+                << swing.lines << " lines\n";
+      return kExitBadInput;
+    }
+    csv.ok = true;
+    csv.data = std::move(swing.data);
+    if (field_unit_opt->count() == 0) field_unit = "uT";
+  } else if (input == "-") {
     csv = cli::read_calibration_csv(std::cin, skip_invalid);
   } else {
     std::ifstream f(input);
@@ -151,7 +216,7 @@ int main(int argc, char** argv) {
     std::ofstream out(plot);
     const std::string name = source.substr(source.find_last_of('/') + 1);
     out << cli::render_calibration_svg(csv.data.samples, result,
-                                       {"compass-calibrate: " + name, field_unit});
+                                       {"compass-calibrate: " + name, field_unit, {}});
     out.close();
     if (!out) {
       std::cerr << "compass-calibrate: cannot write plot '" << plot << "': " << std::strerror(errno)

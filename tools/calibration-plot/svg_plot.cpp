@@ -1,12 +1,14 @@
-#include "tools/compass-calibrate/svg_plot.hpp"
+#include "tools/calibration-plot/svg_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
+#include "calib/deviation.hpp"
 #include "calib/units.hpp"
 
 namespace cgw::calib::cli {
@@ -207,7 +209,55 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
     return out;
   };
 
-  constexpr double kW = 1400, kH = 1130;
+  std::vector<std::pair<std::string, std::string>> rows = {
+      {"method", std::string(to_string(r.method))},
+      {"\u03b1 (about body y)", fixed(rad_to_deg(r.misalignment.alpha_rad), 4) + "\u00b0 \u00b1 " +
+                                    fmt(rad_to_deg(r.sigma_alpha_rad), 2) + "\u00b0 (1\u03c3)"},
+      {"\u03b2 (about body x)", fixed(rad_to_deg(r.misalignment.beta_rad), 4) + "\u00b0 \u00b1 " +
+                                    fmt(rad_to_deg(r.sigma_beta_rad), 2) + "\u00b0 (1\u03c3)"},
+      {"quality", std::string(to_string(r.quality))},
+  };
+  std::string reasons;
+  for (Reason x : r.reasons)
+    reasons += (reasons.empty() ? "" : ", ") + std::string(to_string(x));
+  rows.emplace_back("reasons", reasons.empty() ? "none" : reasons);
+  rows.emplace_back("samples", std::to_string(r.samples));
+  rows.emplace_back("coverage", fixed(r.coverage_deg, 1) + "\u00b0 (largest gap " +
+                                    fixed(r.largest_gap_deg, 1) + "\u00b0)");
+  rows.emplace_back("radius R / plane offset",
+                    fmt(r.radius, 5) + " / " + fmt(r.plane_offset, 5) + " " + labels.field_unit);
+  rows.emplace_back("out-of-plane RMS",
+                    fmt(r.residual_rms, 3) + "  (noise " + fmt(r.noise_sigma, 3) + ")");
+  if (r.deviation) {
+    const auto& d = *r.deviation;
+    rows.emplace_back("deviation A B C D E", (d.a_deg ? fixed(*d.a_deg, 2) : std::string("n/a")) +
+                                                 "  " + fixed(d.b_deg, 2) + "  " +
+                                                 fixed(d.c_deg, 2) + "  " + fixed(d.d_deg, 2) +
+                                                 "  " + fixed(d.e_deg, 2) + "\u00b0");
+    rows.emplace_back("peak heading error", fixed(d.peak_error_before_deg, 2) + "\u00b0 without, " +
+                                                fixed(d.peak_error_after_deg, 2) +
+                                                "\u00b0 with the iron correction");
+  } else {
+    rows.emplace_back("in-plane iron", "not fitted (coverage too small)");
+  }
+  if (r.accel_check) {
+    rows.emplace_back("accelerometer check",
+                      "\u03b1 " + fixed(rad_to_deg(r.accel_check->misalignment.alpha_rad), 3) +
+                          "\u00b0, \u03b2 " +
+                          fixed(rad_to_deg(r.accel_check->misalignment.beta_rad), 3) +
+                          "\u00b0 (differs by " +
+                          fixed(rad_to_deg(r.accel_check->angle_between_rad), 3) + "\u00b0)");
+  }
+  rows.insert(rows.end(), labels.extra_rows.begin(), labels.extra_rows.end());
+
+  constexpr double kW = 1400;
+  const double pw = 520, ph = 250, col1 = 100, col2 = 760, rh = 25;
+  const double row1 = 110, row2 = 110 + ph + 95, row3 = row2 + ph + 95;
+  const double table_top = row3 - 22;
+  const double row4 =
+      std::max(row3 + ph, table_top + 28 + rh * static_cast<double>(rows.size())) + 95;
+  const double row5 = row4 + ph + 95;
+  const double kH = row5 + ph + 70;
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kW << "\" height=\"" << kH
@@ -220,9 +270,6 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
     << ">before: sensor frame as measured.   after: carrier (body) frame, m_b = M(\u03b1, "
        "\u03b2)^T m_s."
     << "   Field in " << escape(labels.field_unit) << ".</text>\n";
-
-  const double pw = 520, ph = 250, col1 = 100, col2 = 760;
-  const double row1 = 110, row2 = 110 + ph + 95, row3 = row2 + ph + 95;
 
   // Row 1: X-Z and Y-Z scatter.
   for (int k = 0; k < 2; ++k) {
@@ -283,49 +330,101 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
     p.series = {b, a};
     draw_panel(o, p, 4);
   }
+  // Rows 4 and 5 are the seed paper's Figs. 3-5 for this swing: the components against the
+  // carrier heading (from the compensated body x, y) before and after, the in-plane ellipse,
+  // and the heading deviation curve with the out-of-plane residual.
+  std::vector<double> heading;
+  for (const auto& b : after) {
+    double h = rad_to_deg(std::atan2(-b.y(), b.x()));
+    heading.push_back(h < 0 ? h + 360.0 : h);
+  }
+  Range heading_axis;
+  heading_axis.add(0.0);
+  heading_axis.add(360.0);
+  for (int side = 0; side < 2; ++side) {
+    const auto& data = side == 0 ? before : after;
+    Panel p{side == 0 ? col1 : col2,
+            row4,
+            pw,
+            ph,
+            side == 0 ? "Against heading, before (sensor frame)"
+                      : "Against heading, after (body frame)",
+            "heading (\u00b0)",
+            "field " + unit,
+            heading_axis,
+            shared,
+            {}};
+    for (int k = 0; k < 3; ++k) {
+      p.series.push_back({names[k], kAxisColour[k], heading, component(data, k), false});
+    }
+    draw_panel(o, p, 5 + side);
+  }
+  {
+    // The body x-y trace (tilt removed) and the fitted ellipse of the in-plane iron.
+    Panel p{col1,        row5,        pw, ph, "Body Y against X, ellipse",
+            "X " + unit, "Y " + unit, {}, {}, {}};
+    Series pts{"samples", kBefore, component(after, 0), component(after, 1)};
+    for (double v : pts.x)
+      p.xr.add(v);
+    for (double v : pts.y)
+      p.yr.add(v);
+    p.series.push_back(pts);
+    if (r.in_plane_iron) {
+      const auto& iron = *r.in_plane_iron;
+      Series ell{"ellipse", kAfter, {}, {}, true};
+      const double c = std::cos(iron.major_axis_angle_rad),
+                   sn = std::sin(iron.major_axis_angle_rad);
+      for (int i = 0; i <= 180; ++i) {
+        const double t = 2.0 * std::numbers::pi * i / 180.0;
+        const double u = iron.semi_major * std::cos(t), v = iron.semi_minor * std::sin(t);
+        ell.x.push_back(iron.hard_iron_body_xy.x() + c * u - sn * v);
+        ell.y.push_back(iron.hard_iron_body_xy.y() + sn * u + c * v);
+      }
+      for (double v : ell.x)
+        p.xr.add(v);
+      for (double v : ell.y)
+        p.yr.add(v);
+      p.series.push_back(ell);
+    }
+    draw_panel(o, p, 7);
+  }
+  {
+    // The deviation curve A + B sin h + ... (degrees) and the out-of-plane residual, scaled to
+    // degrees of tilt (residual / R) so both share one axis.
+    Panel p{col2,
+            row5,
+            pw,
+            ph,
+            "Deviation, residual",
+            "heading (\u00b0)",
+            "degrees",
+            heading_axis,
+            {},
+            {}};
+    Series res{"residual/R", kBefore, heading, {}};
+    const Eigen::Vector3d nrm = r.normal.normalized();
+    for (const auto& m : before) {
+      const double d = r.radius > 0 ? (nrm.dot(m) - r.plane_offset) / r.radius : 0.0;
+      res.y.push_back(rad_to_deg(d));
+    }
+    for (double v : res.y)
+      p.yr.add(v);
+    p.series.push_back(res);
+    if (r.deviation) {
+      Series dev{"deviation", kAfter, {}, {}, true};
+      for (int h = 0; h <= 360; h += 2) {
+        dev.x.push_back(h);
+        dev.y.push_back(deviation_at_deg(*r.deviation, h));
+      }
+      for (double v : dev.y)
+        p.yr.add(v);
+      p.series.push_back(dev);
+    }
+    draw_panel(o, p, 8);
+  }
   // Row 3 right: the result table.
   {
-    std::vector<std::pair<std::string, std::string>> rows = {
-        {"method", std::string(to_string(r.method))},
-        {"\u03b1 (about body y)", fixed(rad_to_deg(r.misalignment.alpha_rad), 4) +
-                                      "\u00b0 \u00b1 " + fmt(rad_to_deg(r.sigma_alpha_rad), 2) +
-                                      "\u00b0 (1\u03c3)"},
-        {"\u03b2 (about body x)", fixed(rad_to_deg(r.misalignment.beta_rad), 4) + "\u00b0 \u00b1 " +
-                                      fmt(rad_to_deg(r.sigma_beta_rad), 2) + "\u00b0 (1\u03c3)"},
-        {"quality", std::string(to_string(r.quality))},
-    };
-    std::string reasons;
-    for (Reason x : r.reasons)
-      reasons += (reasons.empty() ? "" : ", ") + std::string(to_string(x));
-    rows.emplace_back("reasons", reasons.empty() ? "none" : reasons);
-    rows.emplace_back("samples", std::to_string(r.samples));
-    rows.emplace_back("coverage", fixed(r.coverage_deg, 1) + "\u00b0 (largest gap " +
-                                      fixed(r.largest_gap_deg, 1) + "\u00b0)");
-    rows.emplace_back("radius R / plane offset",
-                      fmt(r.radius, 5) + " / " + fmt(r.plane_offset, 5) + " " + labels.field_unit);
-    rows.emplace_back("out-of-plane RMS",
-                      fmt(r.residual_rms, 3) + "  (noise " + fmt(r.noise_sigma, 3) + ")");
-    if (r.deviation) {
-      const auto& d = *r.deviation;
-      rows.emplace_back("deviation A B C D E", (d.a_deg ? fixed(*d.a_deg, 2) : std::string("n/a")) +
-                                                   "  " + fixed(d.b_deg, 2) + "  " +
-                                                   fixed(d.c_deg, 2) + "  " + fixed(d.d_deg, 2) +
-                                                   "  " + fixed(d.e_deg, 2) + "\u00b0");
-      rows.emplace_back("peak heading error",
-                        fixed(d.peak_error_before_deg, 2) + "\u00b0 without, " +
-                            fixed(d.peak_error_after_deg, 2) + "\u00b0 with the iron correction");
-    } else {
-      rows.emplace_back("in-plane iron", "not fitted (coverage too small)");
-    }
-    if (r.accel_check) {
-      rows.emplace_back("accelerometer check",
-                        "\u03b1 " + fixed(rad_to_deg(r.accel_check->misalignment.alpha_rad), 3) +
-                            "\u00b0, \u03b2 " +
-                            fixed(rad_to_deg(r.accel_check->misalignment.beta_rad), 3) +
-                            "\u00b0 (differs by " +
-                            fixed(rad_to_deg(r.accel_check->angle_between_rad), 3) + "\u00b0)");
-    }
-    const double tx = col2 - 60, ty = row3 - 22, rh = 25;
+    const double tx = col2 - 60, ty = table_top;
     o << "<text x=\"" << tx << "\" y=\"" << ty << "\" font-size=\"16\" font-weight=\"bold\" "
       << kFont << ">Result</text>\n";
     for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -1,0 +1,57 @@
+#include "tools/compass-calibrate/candump_reader.hpp"
+
+#include <cstdlib>
+#include <string>
+
+#include "can/candump_format.hpp"
+#include "can/messages.hpp"
+
+namespace cgw::calib::cli {
+
+CandumpSwing read_candump_swing(std::istream& in, const can::IdScheme& ids) {
+  CandumpSwing out;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++out.lines;
+    const auto p = can::parse_candump_line(line);
+    if (p.kind == can::CandumpLineKind::blank) continue;
+    if (p.kind != can::CandumpLineKind::frame || p.record.fd) {
+      ++out.unparsable;
+      continue;
+    }
+    const auto id = can::identify(p.record.frame.can_id, ids);
+    if (!id || id->kind != can::MessageKind::compass_field_raw || id->node_id != ids.node_id) {
+      ++out.other_frames;
+      continue;
+    }
+    const auto m = can::decode<can::CompassFieldRawMsg>(p.record.frame, ids);
+    if (!m || !m->x_sensor_uT || !m->y_sensor_uT || !m->z_sensor_uT) {
+      ++out.data.skipped_rows;
+      continue;
+    }
+    CalibrationSample s;
+    s.field_sensor = {*m->x_sensor_uT, *m->y_sensor_uT, *m->z_sensor_uT};
+    if (!p.record.timestamp.empty()) {
+      const std::string ts(p.record.timestamp);
+      char* end = nullptr;
+      const double t = std::strtod(ts.c_str(), &end);
+      if (end && *end == '\0') s.time_s = t;
+    }
+    out.data.samples.push_back(s);
+  }
+  // The plot's time axis from the first sample, not from 1970.
+  if (!out.data.samples.empty() && out.data.samples.front().time_s) {
+    const double t0 = *out.data.samples.front().time_s;
+    for (auto& s : out.data.samples) {
+      if (s.time_s) *s.time_s -= t0;
+    }
+  }
+  return out;
+}
+
+bool looks_like_candump_log(std::string_view first_text) {
+  const auto p = can::parse_candump_line(first_text);
+  return !first_text.empty() && first_text.front() == '(' && p.kind == can::CandumpLineKind::frame;
+}
+
+}  // namespace cgw::calib::cli
