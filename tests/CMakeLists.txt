@@ -2,7 +2,7 @@
 # run through tools/vcan-run (see cmake/CgwTesting.cmake). A module folder is picked up as soon
 # as it has a CMakeLists.txt, so modules grow independently.
 add_subdirectory(foundation)
-foreach(sub calib serial can gateway pipeline profiles e2e)
+foreach(sub calib serial can gateway pipeline profiles ctl e2e)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

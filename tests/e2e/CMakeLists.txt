@@ -34,3 +34,11 @@ cgw_add_vcan_script_test(e2e_E2eCommandFlood
 if(TEST e2e_E2eCommandFlood)
   set_tests_properties(e2e_E2eCommandFlood PROPERTIES RUN_SERIAL TRUE)
 endif()
+
+# compass-ctl end to end: calibrate/commit/abort/Ctrl-C and the report, status exit codes and
+# watch on a pty, a missing ack retried (through a bridge to vcan1 that drops the first ack).
+set(_e2e_ctl ${CMAKE_CURRENT_SOURCE_DIR}/test_compass_ctl_e2e.py)
+foreach(scenario E2eCtlCalibrate E2eCtlStatus E2eCtlRetry)
+  cgw_add_vcan_script_test(e2e_${scenario} IFACES 2
+    COMMAND /usr/bin/python3 -u ${_e2e_ctl} -v ${scenario} TIMEOUT 400 LABELS e2e)
+endforeach()

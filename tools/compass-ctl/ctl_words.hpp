@@ -1,0 +1,40 @@
+// compass-ctl's plain-words text for what the gateway reports: reason codes (while collecting
+// and at the end), command acks (with the state they were answered in), states, sensor, bus and
+// calibration-file states. Pure: enums and numbers in, English out; the wire names themselves
+// come from can/protocol_enum_names.hpp. Angles in degrees.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "can/protocol_enums.hpp"
+
+namespace cgw::ctl {
+
+// A reason code said as advice. `coverage_deg` (when known) makes coverage advice concrete
+// ("only 212° of the circle covered — keep turning"); `collecting` selects the live wording.
+std::string reason_words(can::Reason r, std::optional<double> coverage_deg, bool collecting);
+
+std::string state_words(can::CalibrationState s);
+std::string sensor_words(can::SensorState s);
+std::string bus_words(can::BusState s);
+std::string calibration_file_words(can::CalibrationFileState s);
+std::string quality_words(can::Quality q);
+
+// What an ack means for the operator. `state` is the calibration state last seen from the
+// gateway (explains RejectedInState); `attempts` > 1 means earlier frames went unanswered, so a
+// RejectedInState may be the gateway having taken the first attempt (see interpret_ack).
+std::string ack_words(can::Opcode op, can::CommandResult result,
+                      std::optional<can::CalibrationState> state);
+
+// Whether a command reached its goal. The gateway does not de-duplicate sequence numbers, so a
+// retry after a lost ack is answered RejectedInState by a gateway that took the first frame:
+// when the state seen afterwards is the one the command leads to, that counts as done.
+struct AckVerdict {
+  bool success = false;
+  std::string words;
+};
+AckVerdict interpret_ack(can::Opcode op, can::CommandResult result, int attempts,
+                         std::optional<can::CalibrationState> state_after);
+
+}  // namespace cgw::ctl

@@ -1,0 +1,96 @@
+#include "tools/compass-ctl/gateway_view.hpp"
+
+#include "tools/compass-ctl/ctl_words.hpp"
+
+namespace cgw::ctl {
+
+double MessageStats::rate_hz(double now_s) const {
+  std::size_t n = 0;
+  std::optional<double> first;
+  for (double t : recent_s) {
+    if (t < now_s - kRateWindowS) continue;
+    if (!first) first = t;
+    ++n;
+  }
+  if (n < 2 || !first) return 0.0;
+  const double span = now_s - *first;
+  return span > 0.0 ? static_cast<double>(n - 1) / span : 0.0;
+}
+
+namespace {
+
+template <class M>
+bool take(std::optional<M>& slot, const can_frame& f, const can::IdScheme& ids) {
+  auto m = can::decode<M>(f, ids);
+  if (!m) return false;
+  slot = *m;
+  return true;
+}
+
+}  // namespace
+
+std::optional<can::MessageKind> GatewayView::apply(const can_frame& f, const can::IdScheme& ids,
+                                                   double now_s) {
+  const auto id = can::identify(f.can_id, ids);
+  if (!id || id->node_id != ids.node_id) return std::nullopt;
+  bool ok = false;
+  switch (id->kind) {
+    case can::MessageKind::compass_heading:
+      ok = take(heading, f, ids);
+      break;
+    case can::MessageKind::compass_field:
+      ok = take(field, f, ids);
+      break;
+    case can::MessageKind::compass_field_raw:
+      ok = take(field_raw, f, ids);
+      break;
+    case can::MessageKind::calibration_status:
+      ok = take(status, f, ids);
+      break;
+    case can::MessageKind::calibration_result:
+      ok = take(result, f, ids);
+      break;
+    case can::MessageKind::gateway_health:
+      ok = take(health, f, ids);
+      break;
+    case can::MessageKind::gateway_counters:
+      ok = take(counters, f, ids);
+      break;
+    case can::MessageKind::gateway_drops:
+      ok = take(drops, f, ids);
+      break;
+    case can::MessageKind::gateway_command:
+    case can::MessageKind::gateway_command_ack:
+      return std::nullopt;
+  }
+  if (!ok) return std::nullopt;
+  if (!first_seen_s) first_seen_s = now_s;
+  auto& s = stats[static_cast<std::size_t>(id->kind)];
+  ++s.count;
+  s.last_s = now_s;
+  s.recent_s.push_back(now_s);
+  while (!s.recent_s.empty() && s.recent_s.front() < now_s - kRateWindowS)
+    s.recent_s.pop_front();
+  return id->kind;
+}
+
+HealthVerdict judge(const GatewayView& v) {
+  HealthVerdict out;
+  if (!v.health) return out;
+  const auto& h = *v.health;
+  if (h.sensor_state != can::SensorState::ok) {
+    out.faults.push_back("sensor: " + sensor_words(h.sensor_state));
+  }
+  if (h.bus_state == can::BusState::passive || h.bus_state == can::BusState::bus_off ||
+      h.bus_state == can::BusState::down) {
+    out.faults.push_back("CAN bus: " + bus_words(h.bus_state));
+  }
+  if (h.calibration_file == can::CalibrationFileState::corrupt ||
+      h.calibration_file == can::CalibrationFileState::other_sensor) {
+    out.faults.push_back("calibration file: " + calibration_file_words(h.calibration_file));
+  }
+  out.health = out.faults.empty() ? Health::healthy : Health::fault;
+  return out;
+}
+
+}  // namespace cgw::ctl

@@ -1,0 +1,254 @@
+#include "tools/compass-ctl/view_text.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "can/protocol_enum_names.hpp"
+
+namespace cgw::ctl {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string fixed(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string opt_fixed(const std::optional<double>& v, int decimals, const std::string& unit) {
+  return v ? fixed(*v, decimals) + unit : "n/a";
+}
+
+template <class T>
+ordered_json opt_json(const std::optional<T>& v) {
+  return v ? ordered_json(*v) : ordered_json(nullptr);
+}
+
+std::string name(auto e) {
+  return std::string(can::wire_name(e));
+}
+
+std::string result_line(const can::CalibrationResultMsg& r) {
+  std::string s = "alpha " + opt_fixed(r.alpha_deg, 3, "°") + " ± " +
+                  opt_fixed(r.sigma_alpha_deg, 3, "°") + ", beta " + opt_fixed(r.beta_deg, 3, "°") +
+                  " ± " + opt_fixed(r.sigma_beta_deg, 3, "°") + ", quality " +
+                  (r.quality ? quality_words(*r.quality) : "n/a");
+  s += r.active ? ", applied" : ", not applied";
+  return s;
+}
+
+}  // namespace
+
+std::string render_result(const can::CalibrationResultMsg& r,
+                          const std::optional<can::CalibrationStatusMsg>& status) {
+  std::string s = "result: " + result_line(r) + "\n";
+  if (status && status->reason != can::Reason::none) {
+    s += "reason: " + reason_words(status->reason, status->coverage_deg, false) + "\n";
+  }
+  return s;
+}
+
+ordered_json result_json(const can::CalibrationResultMsg& r,
+                         const std::optional<can::CalibrationStatusMsg>& status) {
+  ordered_json j;
+  j["event"] = "result";
+  j["alpha_deg"] = opt_json(r.alpha_deg);
+  j["beta_deg"] = opt_json(r.beta_deg);
+  j["sigma_alpha_deg"] = opt_json(r.sigma_alpha_deg);
+  j["sigma_beta_deg"] = opt_json(r.sigma_beta_deg);
+  j["quality"] = r.quality ? ordered_json(name(*r.quality)) : ordered_json(nullptr);
+  j["active"] = r.active;
+  if (status) {
+    j["state"] = name(status->state);
+    j["samples"] = opt_json(status->samples);
+    j["coverage_deg"] = opt_json(status->coverage_deg);
+    j["reason"] = name(status->reason);
+    j["reason_words"] = reason_words(status->reason, status->coverage_deg, false);
+  }
+  return j;
+}
+
+std::string render_status(const GatewayView& v, const HealthVerdict& verdict, double waited_s,
+                          const std::string& where) {
+  std::string s;
+  if (verdict.health == Health::not_seen) {
+    return "gateway " + where + ": not seen (waited " + fixed(waited_s, 1) +
+           " s for its GatewayHealth)\n";
+  }
+  s += "gateway " + where + ": " + (verdict.health == Health::healthy ? "healthy" : "FAULT") +
+       " (seen after " + fixed(v.first_seen_s.value_or(0.0), 1) + " s)\n";
+  for (const auto& f : verdict.faults)
+    s += "  fault:            " + f + "\n";
+  const auto& h = *v.health;
+  s += "  sensor:           " + sensor_words(h.sensor_state) + "\n";
+  s += "  CAN bus:          " + bus_words(h.bus_state) + "\n";
+  s += "  uptime:           " + (h.uptime_s ? std::to_string(*h.uptime_s) + " s" : "n/a") + "\n";
+  s += "  calibration file: " + calibration_file_words(h.calibration_file) + "\n";
+  if (v.status) {
+    s += "  calibration:      " + state_words(v.status->state);
+    if (v.status->samples) s += ", " + std::to_string(*v.status->samples) + " samples";
+    s += "\n";
+    if (v.status->reason != can::Reason::none) {
+      s += "  reason:           " + reason_words(v.status->reason, v.status->coverage_deg, false) +
+           "\n";
+    }
+  }
+  if (v.result) s += "  active result:    " + result_line(*v.result) + "\n";
+  if (v.drops) {
+    s += "  drops (total):    kernel rx " + std::to_string(v.drops->can_rx_dropped_kernel) +
+         ", commands over budget " + std::to_string(v.drops->commands_dropped_budget) +
+         ", frames not sent " + std::to_string(v.drops->can_frames_dropped) +
+         ", commands rejected " + std::to_string(v.drops->commands_rejected) + "\n";
+  }
+  if (v.counters) {
+    s += "  serial lines:     " + std::to_string(v.counters->serial_lines_accepted) +
+         " accepted, " + std::to_string(v.counters->serial_lines_rejected) + " rejected\n";
+  }
+  return s;
+}
+
+ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, double waited_s) {
+  ordered_json j;
+  j["event"] = "status";
+  j["health"] = verdict.health == Health::healthy ? "healthy"
+                : verdict.health == Health::fault ? "fault"
+                                                  : "not_seen";
+  j["waited_s"] = waited_s;
+  j["faults"] = verdict.faults;
+  if (v.health) {
+    j["sensor_state"] = name(v.health->sensor_state);
+    j["bus_state"] = name(v.health->bus_state);
+    j["calibration_file"] = name(v.health->calibration_file);
+    j["uptime_s"] = opt_json(v.health->uptime_s);
+  }
+  if (v.status) {
+    j["calibration_state"] = name(v.status->state);
+    j["samples"] = opt_json(v.status->samples);
+    j["reason"] = name(v.status->reason);
+  }
+  if (v.result) j["result"] = result_json(*v.result, std::nullopt);
+  if (v.drops) {
+    j["drops"] = {{"can_rx_dropped_kernel", v.drops->can_rx_dropped_kernel},
+                  {"commands_dropped_budget", v.drops->commands_dropped_budget},
+                  {"can_frames_dropped", v.drops->can_frames_dropped},
+                  {"commands_rejected", v.drops->commands_rejected}};
+  }
+  return j;
+}
+
+std::string render_watch(const GatewayView& v, double now_s, const std::string& where) {
+  using can::MessageKind;
+  std::string s = "compass-ctl watch — gateway " + where + "\n";
+  const auto rate = [&](MessageKind k) { return fixed(v.of(k).rate_hz(now_s), 1) + " Hz"; };
+  if (v.heading) {
+    const auto& h = *v.heading;
+    s += "  heading  " + opt_fixed(h.heading_deg, 2, "°") + " " + name(h.reference) +
+         (h.compensated ? ", compensated" : ", uncompensated") + "   pitch " +
+         opt_fixed(h.pitch_deg, 2, "°") + "   roll " + opt_fixed(h.roll_deg, 2, "°") +
+         "   sensor " + name(h.sensor_state) + "   [" + rate(MessageKind::compass_heading) + "]\n";
+  } else {
+    s += "  heading  (none yet)\n";
+  }
+  if (v.field) {
+    s += "  field    x " + opt_fixed(v.field->x_body_uT, 2, "") + "  y " +
+         opt_fixed(v.field->y_body_uT, 2, "") + "  z " + opt_fixed(v.field->z_body_uT, 2, "") +
+         " µT body   [" + rate(MessageKind::compass_field) + "]\n";
+  }
+  if (v.field_raw) {
+    s += "  raw      x " + opt_fixed(v.field_raw->x_sensor_uT, 2, "") + "  y " +
+         opt_fixed(v.field_raw->y_sensor_uT, 2, "") + "  z " +
+         opt_fixed(v.field_raw->z_sensor_uT, 2, "") + " µT sensor [" +
+         rate(MessageKind::compass_field_raw) + "]\n";
+  }
+  if (v.status) {
+    s += "  calib    " + state_words(v.status->state) + "   [" +
+         rate(MessageKind::calibration_status) + "]\n";
+  }
+  if (v.health) {
+    s += "  health   sensor " + name(v.health->sensor_state) + ", bus " +
+         name(v.health->bus_state) + "   [" + rate(MessageKind::gateway_health) + "]\n";
+  }
+  if (v.drops) {
+    s += "  drops    kernel rx " + std::to_string(v.drops->can_rx_dropped_kernel) +
+         ", over budget " + std::to_string(v.drops->commands_dropped_budget) + ", not sent " +
+         std::to_string(v.drops->can_frames_dropped) + ", rejected " +
+         std::to_string(v.drops->commands_rejected) + "   [" + rate(MessageKind::gateway_drops) +
+         "]\n";
+  }
+  if (v.counters) {
+    s += "  serial   " + std::to_string(v.counters->serial_lines_accepted) + " lines accepted, " +
+         std::to_string(v.counters->serial_lines_rejected) + " rejected   [" +
+         rate(MessageKind::gateway_counters) + "]\n";
+  }
+  return s;
+}
+
+ordered_json watch_json(const GatewayView& v, double now_s) {
+  using can::MessageKind;
+  ordered_json j;
+  j["event"] = "watch";
+  if (v.heading) {
+    j["heading_deg"] = opt_json(v.heading->heading_deg);
+    j["pitch_deg"] = opt_json(v.heading->pitch_deg);
+    j["roll_deg"] = opt_json(v.heading->roll_deg);
+    j["compensated"] = v.heading->compensated;
+    j["sensor_state"] = name(v.heading->sensor_state);
+  }
+  if (v.field) {
+    j["field_body_uT"] = {opt_json(v.field->x_body_uT), opt_json(v.field->y_body_uT),
+                          opt_json(v.field->z_body_uT)};
+  }
+  if (v.field_raw) {
+    j["field_sensor_uT"] = {opt_json(v.field_raw->x_sensor_uT), opt_json(v.field_raw->y_sensor_uT),
+                            opt_json(v.field_raw->z_sensor_uT)};
+  }
+  ordered_json rates;
+  for (std::size_t k = 0; k < can::kMessageKindCount; ++k) {
+    const auto kind = static_cast<MessageKind>(k);
+    if (kind == MessageKind::gateway_command || kind == MessageKind::gateway_command_ack) continue;
+    if (v.stats[k].count == 0) continue;
+    static constexpr const char* kNames[] = {
+        "CompassHeading",    "CompassField",      "CompassFieldRaw",   "GatewayCommand",
+        "GatewayCommandAck", "CalibrationStatus", "CalibrationResult", "GatewayHealth",
+        "GatewayCounters",   "GatewayDrops"};
+    rates[kNames[k]] = v.stats[k].rate_hz(now_s);
+  }
+  j["rates_hz"] = rates;
+  if (v.drops) {
+    j["drops"] = {{"can_rx_dropped_kernel", v.drops->can_rx_dropped_kernel},
+                  {"commands_dropped_budget", v.drops->commands_dropped_budget},
+                  {"can_frames_dropped", v.drops->can_frames_dropped},
+                  {"commands_rejected", v.drops->commands_rejected}};
+  }
+  return j;
+}
+
+ordered_json ack_json(can::Opcode op, std::uint8_t sequence, const CommandOutcome& outcome,
+                      const AckVerdict& verdict) {
+  ordered_json j;
+  j["event"] = "ack";
+  j["command"] = name(op);
+  j["sequence"] = sequence;
+  j["attempts"] = outcome.attempts;
+  j["answered"] = outcome.answered;
+  j["result"] = outcome.answered ? ordered_json(name(outcome.result)) : ordered_json(nullptr);
+  j["success"] = verdict.success;
+  j["words"] = verdict.words;
+  return j;
+}
+
+ordered_json progress_json(const ProgressSnapshot& s) {
+  ordered_json j;
+  j["event"] = "progress";
+  j["state"] = name(s.status.state);
+  j["progress_pct"] = opt_json(s.status.progress_pct);
+  j["coverage_deg"] = opt_json(s.status.coverage_deg);
+  j["samples"] = opt_json(s.status.samples);
+  j["heading_deg"] = opt_json(s.heading_deg);
+  j["time_left_s"] = opt_json(s.time_left_s);
+  return j;
+}
+
+}  // namespace cgw::ctl
