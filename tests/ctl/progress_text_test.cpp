@@ -69,6 +69,14 @@ TEST(ProgressLines, AJumpOverSeveralDecilesGivesOneLine) {
   EXPECT_FALSE(lines.on_status(s));  // not collecting
 }
 
+TEST(ProgressLines, AHeadingJustBelow360IsShownAsZero) {
+  ProgressSnapshot s;
+  s.status.state = can::CalibrationState::collecting;
+  s.status.progress_pct = 0.0;
+  s.heading_deg = 359.96;
+  EXPECT_NE(progress_line(s).find("heading 0.0°"), std::string::npos) << progress_line(s);
+}
+
 TEST(SectorRose, SixteenSectorsFromHeadings) {
   EXPECT_EQ(SectorRose::sector_of(0.0), 0u);
   EXPECT_EQ(SectorRose::sector_of(22.49), 0u);

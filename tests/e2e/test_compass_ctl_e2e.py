@@ -143,7 +143,10 @@ class E2eCtlCalibrate(unittest.TestCase):
 
         # The report: the figure's panels and the gateway's numbers in its table, and a PNG.
         rep = next(e for e in ev if e["event"] == "report")
-        self.assertGreater(rep["samples"], 100)
+        # The frames recorded from the StartCalibration ack until collecting ended are the
+        # session's samples (one more or less at the end: the last frame and the status that
+        # ends the collection leave in the same handler).
+        self.assertLessEqual(abs(rep["samples"] - result["samples"]), 1, (rep, result))
         check_report(self, report, result)
 
         check_offline_calibration_of_the_log(self, log_path, env.calibration_file)

@@ -13,26 +13,7 @@
 
 namespace cgw::calib::cli {
 
-namespace {
-
-constexpr const char* kBefore = "#1f77b4";                                 // blue
-constexpr const char* kAfter = "#d62728";                                  // red
-constexpr const char* kAxisColour[3] = {"#1f77b4", "#2ca02c", "#d62728"};  // X, Y, Z
-constexpr const char* kFont = "font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\"";
-
-std::string fmt(double v, int digits = 4) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-std::string escape(const std::string& s) {
+std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -53,6 +34,25 @@ std::string escape(const std::string& s) {
     }
   }
   return out;
+}
+
+namespace {
+
+constexpr const char* kBefore = "#1f77b4";                                 // blue
+constexpr const char* kAfter = "#d62728";                                  // red
+constexpr const char* kAxisColour[3] = {"#1f77b4", "#2ca02c", "#d62728"};  // X, Y, Z
+constexpr const char* kFont = "font-family=\"DejaVu Sans, Arial, Helvetica, sans-serif\"";
+
+std::string fmt(double v, int digits = 4) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
 }
 
 struct Range {
@@ -122,7 +122,7 @@ void draw_panel(std::ostringstream& o, Panel p, int clip_id) {
   o << "<rect x=\"" << p.left << "\" y=\"" << p.top << "\" width=\"" << p.width << "\" height=\""
     << p.height << "\" fill=\"#ffffff\" stroke=\"#444\" stroke-width=\"1\"/>\n";
   o << "<text x=\"" << p.left << "\" y=\"" << p.top - 12
-    << "\" font-size=\"16\" font-weight=\"bold\" " << kFont << ">" << escape(p.title)
+    << "\" font-size=\"16\" font-weight=\"bold\" " << kFont << ">" << xml_escape(p.title)
     << "</text>\n";
   for (double t : ticks(p.xr)) {
     const double x = sx(p, t);
@@ -139,11 +139,11 @@ void draw_panel(std::ostringstream& o, Panel p, int clip_id) {
       << "\" text-anchor=\"end\" font-size=\"12\" " << kFont << ">" << fmt(t, 6) << "</text>\n";
   }
   o << "<text x=\"" << p.left + p.width / 2 << "\" y=\"" << p.top + p.height + 38
-    << "\" text-anchor=\"middle\" font-size=\"13\" " << kFont << ">" << escape(p.xlabel)
+    << "\" text-anchor=\"middle\" font-size=\"13\" " << kFont << ">" << xml_escape(p.xlabel)
     << "</text>\n";
   const double ylx = p.left - 62, yly = p.top + p.height / 2;
   o << "<text x=\"" << ylx << "\" y=\"" << yly << "\" text-anchor=\"middle\" font-size=\"13\" "
-    << kFont << " transform=\"rotate(-90 " << ylx << " " << yly << ")\">" << escape(p.ylabel)
+    << kFont << " transform=\"rotate(-90 " << ylx << " " << yly << ")\">" << xml_escape(p.ylabel)
     << "</text>\n";
   // Data, clipped to the plot area.
   o << "<clipPath id=\"c" << clip_id << "\"><rect x=\"" << p.left << "\" y=\"" << p.top
@@ -175,7 +175,7 @@ void draw_panel(std::ostringstream& o, Panel p, int clip_id) {
     o << "<rect x=\"" << lx << "\" y=\"" << y - 9 << "\" width=\"18\" height=\"9\" fill=\""
       << p.series[i].colour << "\"/>\n";
     o << "<text x=\"" << lx + 23 << "\" y=\"" << y << "\" font-size=\"13\" " << kFont << ">"
-      << escape(p.series[i].label) << "</text>\n";
+      << xml_escape(p.series[i].label) << "</text>\n";
   }
 }
 
@@ -264,12 +264,12 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
     << "\" viewBox=\"0 0 " << kW << " " << kH << "\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"#fafafa\"/>\n"
     << "<text x=\"" << kW / 2 << "\" y=\"32\" text-anchor=\"middle\" font-size=\"22\" "
-    << "font-weight=\"bold\" " << kFont << ">" << escape(title) << "</text>\n"
+    << "font-weight=\"bold\" " << kFont << ">" << xml_escape(title) << "</text>\n"
     << "<text x=\"" << kW / 2
     << "\" y=\"56\" text-anchor=\"middle\" font-size=\"14\" fill=\"#444\" " << kFont
     << ">before: sensor frame as measured.   after: carrier (body) frame, m_b = M(\u03b1, "
        "\u03b2)^T m_s."
-    << "   Field in " << escape(labels.field_unit) << ".</text>\n";
+    << "   Field in " << xml_escape(labels.field_unit) << ".</text>\n";
 
   // Row 1: X-Z and Y-Z scatter.
   for (int k = 0; k < 2; ++k) {
@@ -361,8 +361,7 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
   }
   {
     // The body x-y trace (tilt removed) and the fitted ellipse of the in-plane iron.
-    Panel p{col1,        row5,        pw, ph, "Body Y against X, ellipse",
-            "X " + unit, "Y " + unit, {}, {}, {}};
+    Panel p{col1, row5, pw, ph, "Body Y against X, ellipse", "X " + unit, "Y " + unit, {}, {}, {}};
     Series pts{"samples", kBefore, component(after, 0), component(after, 1)};
     for (double v : pts.x)
       p.xr.add(v);
@@ -391,16 +390,8 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
   {
     // The deviation curve A + B sin h + ... (degrees) and the out-of-plane residual, scaled to
     // degrees of tilt (residual / R) so both share one axis.
-    Panel p{col2,
-            row5,
-            pw,
-            ph,
-            "Deviation, residual",
-            "heading (\u00b0)",
-            "degrees",
-            heading_axis,
-            {},
-            {}};
+    Panel p{col2,      row5,         pw, ph, "Deviation, residual", "heading (\u00b0)",
+            "degrees", heading_axis, {}, {}};
     Series res{"residual/R", kBefore, heading, {}};
     const Eigen::Vector3d nrm = r.normal.normalized();
     for (const auto& m : before) {
@@ -439,10 +430,10 @@ std::string render_calibration_svg(std::span<const CalibrationSample> samples,
                            : r.quality == Quality::poor ? "#b35900"
                                                         : "#c62828";
       o << "<text x=\"" << tx << "\" y=\"" << y << "\" font-size=\"14\" " << kFont << ">"
-        << escape(rows[i].first) << "</text>\n";
+        << xml_escape(rows[i].first) << "</text>\n";
       o << "<text x=\"" << tx + 200 << "\" y=\"" << y << "\" font-size=\"14\" fill=\"" << colour
         << "\"" << (verdict ? " font-weight=\"bold\"" : "") << " " << kFont << ">"
-        << escape(rows[i].second) << "</text>\n";
+        << xml_escape(rows[i].second) << "</text>\n";
     }
   }
   o << "</svg>\n";

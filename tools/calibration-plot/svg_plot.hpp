@@ -29,6 +29,9 @@ struct PlotLabels {
   std::vector<std::pair<std::string, std::string>> extra_rows;
 };
 
+// `s` with & < > " as XML entities, for text inside SVG or HTML.
+std::string xml_escape(const std::string& s);
+
 // The time axis is t (s) when every sample has one, else the sample index.
 std::string render_calibration_svg(std::span<const CalibrationSample> samples,
                                    const CalibrationResult& result, const PlotLabels& labels);

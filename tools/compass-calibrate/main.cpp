@@ -138,21 +138,21 @@ int main(int argc, char** argv) {
     candump =
         input == "-" ? std::cin.peek() == '(' : cli::looks_like_candump_log(first_text_line(input));
   }
+  std::ifstream file;
+  std::istream* in = &std::cin;
+  if (input != "-") {
+    file.open(input);
+    if (!file) {
+      std::cerr << "compass-calibrate: cannot open '" << input << "': " << std::strerror(errno)
+                << "\n";
+      return kExitBadInput;
+    }
+    in = &file;
+  }
   cli::CsvResult csv;
   if (candump) {
     const auto ids = cgw::can::default_scheme(extended_ids, static_cast<std::uint8_t>(node_id));
-    cli::CandumpSwing swing;
-    if (input == "-") {
-      swing = cli::read_candump_swing(std::cin, ids);
-    } else {
-      std::ifstream f(input);
-      if (!f) {
-        std::cerr << "compass-calibrate: cannot open '" << input << "': " << std::strerror(errno)
-                  << "\n";
-        return kExitBadInput;
-      }
-      swing = cli::read_candump_swing(f, ids);
-    }
+    cli::CandumpSwing swing = cli::read_candump_swing(*in, ids);
     if (verbose) {
       std::cerr << "compass-calibrate: candump log: " << swing.data.samples.size()
                 << " CompassFieldRaw samples of node " << node_id << ", " << swing.data.skipped_rows
@@ -168,16 +168,8 @@ int main(int argc, char** argv) {
     csv.ok = true;
     csv.data = std::move(swing.data);
     if (field_unit_opt->count() == 0) field_unit = "uT";
-  } else if (input == "-") {
-    csv = cli::read_calibration_csv(std::cin, skip_invalid);
   } else {
-    std::ifstream f(input);
-    if (!f) {
-      std::cerr << "compass-calibrate: cannot open '" << input << "': " << std::strerror(errno)
-                << "\n";
-      return kExitBadInput;
-    }
-    csv = cli::read_calibration_csv(f, skip_invalid);
+    csv = cli::read_calibration_csv(*in, skip_invalid);
   }
   const std::string source = input == "-" ? "<stdin>" : input;
   if (!csv.ok) {

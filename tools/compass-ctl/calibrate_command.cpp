@@ -77,6 +77,20 @@ bool ask_commit(const Output& out) {
 int run_calibrate(GatewayLink& link, const Output& out, const CommonSettings& c,
                   const CalibrateSettings& s) {
   auto& v = link.view();
+  // The session's samples are the CompassFieldRaw frames from the StartCalibration ack until
+  // the gateway stops collecting: recorded from the ack on, whatever the tool is doing.
+  SessionRecorder recorder;
+  bool recording = false, recorded = false;
+  link.set_observer([&](MessageKind k) {
+    if (k == MessageKind::gateway_command_ack && !recorded) {
+      recording = recorded = true;  // the first ack is StartCalibration's
+    } else if (k == MessageKind::calibration_status && recording && v.status &&
+               v.status->state != CalibrationState::collecting) {
+      recording = false;
+    } else if (k == MessageKind::compass_field_raw && recording && v.field_raw) {
+      recorder.add(*v.field_raw, link.now());
+    }
+  });
   CommandOutcome start;
   if (!report_command(link, out, Opcode::start_calibration, s.session_timeout_s, start)) {
     if (g_interrupted) return kExitInterrupted;
@@ -89,7 +103,6 @@ int run_calibrate(GatewayLink& link, const Output& out, const CommonSettings& c,
 
   ProgressLines lines;
   SectorRose rose;
-  SessionRecorder recorder;
   bool seen_collecting = false;
   bool said_computing = false;
   std::size_t shown = 0;
@@ -102,9 +115,6 @@ int run_calibrate(GatewayLink& link, const Output& out, const CommonSettings& c,
       if (k == MessageKind::compass_heading && v.heading && v.heading->heading_deg &&
           seen_collecting) {
         rose.add(*v.heading->heading_deg);
-      }
-      if (k == MessageKind::compass_field_raw && v.field_raw && seen_collecting) {
-        recorder.add(*v.field_raw, link.now() - started);
       }
       if (k == MessageKind::calibration_status) {
         status_came = true;

@@ -22,6 +22,7 @@ bool GatewayLink::pump(double until_s, const std::function<bool(can::MessageKind
     const auto f = port_.receive(left);
     if (!f) continue;
     const auto kind = view_.apply(*f, ids_, now());
+    if (kind && observer_) observer_(*kind);
     if (kind && stop && stop(*kind)) return true;
   }
   return false;
@@ -35,13 +36,17 @@ CommandOutcome GatewayLink::command(can::Opcode op, std::int32_t argument) {
     const auto f = port_.receive(ex.deadline_s() - now());
     ExchangeStep step;
     if (f) {
-      view_.apply(*f, ids_, now());
+      const auto kind = view_.apply(*f, ids_, now());
+      if (kind && observer_) observer_(*kind);
       step = ex.on_frame(*f, now());
     } else {
       step = ex.on_tick(now());
     }
     if (step.send) port_.send(*step.send);
-    if (step.done) return *step.done;
+    if (step.done) {
+      if (step.done->answered && observer_) observer_(can::MessageKind::gateway_command_ack);
+      return *step.done;
+    }
   }
   return CommandOutcome{false, can::CommandResult::ok, ex.attempts()};
 }

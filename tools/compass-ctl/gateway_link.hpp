@@ -37,6 +37,11 @@ class GatewayLink {
   CommandOutcome command(can::Opcode op, std::int32_t argument);
   std::uint8_t last_sequence() const { return sequence_; }
 
+  // Called for every frame folded into the view (its kind), in pump() and command() alike, and
+  // with gateway_command_ack when a command's ack arrived: so a caller sees every frame that
+  // followed the ack.
+  void set_observer(std::function<void(can::MessageKind)> f) { observer_ = std::move(f); }
+
  private:
   CanPort port_;
   can::IdScheme ids_;
@@ -45,6 +50,7 @@ class GatewayLink {
   GatewayView view_;
   double start_s_;
   std::uint8_t sequence_;
+  std::function<void(can::MessageKind)> observer_;
 };
 
 }  // namespace cgw::ctl

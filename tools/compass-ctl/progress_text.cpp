@@ -3,23 +3,24 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <vector>
 
+#include "can/number_text.hpp"
 #include "tools/compass-ctl/ctl_words.hpp"
 
 namespace cgw::ctl {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string whole(double v) {
   return std::to_string(static_cast<long>(std::lround(v)));
+}
+
+// 359.96° is shown as 0.0°, not 360.0°.
+std::string heading_text(double deg) {
+  double r = std::round(deg * 10.0) / 10.0;
+  if (r >= 360.0) r -= 360.0;
+  return can::fixed_decimal(r, 1) + "°";
 }
 
 constexpr const char* kGreen = "\x1b[32m";
@@ -33,7 +34,7 @@ std::string progress_line(const ProgressSnapshot& s) {
                      " %, coverage " +
                      (s.status.coverage_deg ? whole(*s.status.coverage_deg) + "°" : "?") +
                      ", samples " + (s.status.samples ? std::to_string(*s.status.samples) : "?") +
-                     ", heading " + (s.heading_deg ? fixed(*s.heading_deg, 1) + "°" : "n/a");
+                     ", heading " + (s.heading_deg ? heading_text(*s.heading_deg) : "n/a");
   if (s.time_left_s) line += ", " + whole(std::max(0.0, *s.time_left_s)) + " s left";
   return line;
 }
@@ -121,7 +122,7 @@ std::string render_progress_screen(const ProgressSnapshot& s, const SectorRose& 
   }
   out += "\n";
   out += "  samples    " + (st.samples ? std::to_string(*st.samples) : "?") + "\n";
-  out += "  heading    " + (s.heading_deg ? fixed(*s.heading_deg, 1) + "°" : "n/a") + "\n";
+  out += "  heading    " + (s.heading_deg ? heading_text(*s.heading_deg) : "n/a") + "\n";
   out +=
       "  time left  " + (s.time_left_s ? whole(std::max(0.0, *s.time_left_s)) + " s" : "?") + "\n";
   out += "  sectors    " + std::to_string(rose.count()) + " of " + std::to_string(kRoseSectors) +

@@ -1,8 +1,7 @@
 #include "tools/compass-ctl/session_report.hpp"
 
-#include <cstdio>
-
 #include "calib/estimate.hpp"
+#include "can/number_text.hpp"
 #include "can/protocol_enum_names.hpp"
 #include "tools/calibration-plot/svg_plot.hpp"
 #include "tools/compass-ctl/ctl_words.hpp"
@@ -11,34 +10,8 @@ namespace cgw::ctl {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string opt_deg(const std::optional<double>& v, int decimals) {
-  return v ? fixed(*v, decimals) + "\u00b0" : "n/a";
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return v ? can::fixed_decimal(*v, decimals) + "\u00b0" : "n/a";
 }
 
 }  // namespace
@@ -86,12 +59,13 @@ SessionReport render_session_report(const std::vector<calib::CalibrationSample>&
   }
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" +
-      html_escape(title) +
+      calib::cli::xml_escape(title) +
       "</title><style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}"
       "td{padding:2px 12px;border-bottom:1px solid #ddd}</style></head><body>\n<h1>" +
-      html_escape(title) + "</h1>\n<table>\n";
+      calib::cli::xml_escape(title) + "</h1>\n<table>\n";
   for (const auto& [k, v] : gw) {
-    html += "<tr><td>" + html_escape(k) + "</td><td>" + html_escape(v) + "</td></tr>\n";
+    html += "<tr><td>" + calib::cli::xml_escape(k) + "</td><td>" + calib::cli::xml_escape(v) +
+            "</td></tr>\n";
   }
   html += "</table>\n";
   // The SVG inline, without its XML declaration (not allowed inside HTML).

@@ -1,8 +1,8 @@
 #include "tools/compass-ctl/view_text.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
+#include "can/number_text.hpp"
 #include "can/protocol_enum_names.hpp"
 
 namespace cgw::ctl {
@@ -11,14 +11,8 @@ namespace {
 
 using nlohmann::ordered_json;
 
-std::string fixed(double v, int decimals) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string opt_fixed(const std::optional<double>& v, int decimals, const std::string& unit) {
-  return v ? fixed(*v, decimals) + unit : "n/a";
+  return v ? can::fixed_decimal(*v, decimals) + unit : "n/a";
 }
 
 template <class T>
@@ -74,11 +68,11 @@ std::string render_status(const GatewayView& v, const HealthVerdict& verdict, do
                           const std::string& where) {
   std::string s;
   if (verdict.health == Health::not_seen) {
-    return "gateway " + where + ": not seen (waited " + fixed(waited_s, 1) +
+    return "gateway " + where + ": not seen (waited " + can::fixed_decimal(waited_s, 1) +
            " s for its GatewayHealth)\n";
   }
   s += "gateway " + where + ": " + (verdict.health == Health::healthy ? "healthy" : "FAULT") +
-       " (seen after " + fixed(v.first_seen_s.value_or(0.0), 1) + " s)\n";
+       " (seen after " + can::fixed_decimal(v.first_seen_s.value_or(0.0), 1) + " s)\n";
   for (const auto& f : verdict.faults)
     s += "  fault:            " + f + "\n";
   const auto& h = *v.health;
@@ -141,7 +135,9 @@ ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, dou
 std::string render_watch(const GatewayView& v, double now_s, const std::string& where) {
   using can::MessageKind;
   std::string s = "compass-ctl watch — gateway " + where + "\n";
-  const auto rate = [&](MessageKind k) { return fixed(v.of(k).rate_hz(now_s), 1) + " Hz"; };
+  const auto rate = [&](MessageKind k) {
+    return can::fixed_decimal(v.of(k).rate_hz(now_s), 1) + " Hz";
+  };
   if (v.heading) {
     const auto& h = *v.heading;
     s += "  heading  " + opt_fixed(h.heading_deg, 2, "°") + " " + name(h.reference) +
