@@ -64,9 +64,14 @@ TEST(ProgressLines, AJumpOverSeveralDecilesGivesOneLine) {
   EXPECT_TRUE(lines.on_status(s));
   s.status.progress_pct = 49.5;
   EXPECT_FALSE(lines.on_status(s));
-  s.status.state = can::CalibrationState::computing;
+  s.status.state = can::CalibrationState::computing;  // the collection ended at 100 %
   s.status.progress_pct = 100.0;
-  EXPECT_FALSE(lines.on_status(s));  // not collecting
+  EXPECT_TRUE(lines.on_status(s));
+  s.status.state = can::CalibrationState::ready;
+  EXPECT_FALSE(lines.on_status(s));  // 100 % was said
+  ProgressLines fresh;
+  s.status.state = can::CalibrationState::idle;
+  EXPECT_FALSE(fresh.on_status(s));  // no session
 }
 
 TEST(ProgressLines, AHeadingJustBelow360IsShownAsZero) {

@@ -82,7 +82,10 @@ class E2eCtlCalibrate(unittest.TestCase):
         env = self.env
         script = "hold 0 8; rotate 360 16; hold 0 4; rotate 360 40; hold 0 300"
         sim = env.sim(sim_args(script))
-        env.gateway(sim.link, ["--protocol", "hmr3000"])
+        # Every sample on the bus: the CompassFieldRaw cap (10 Hz by default) above the
+        # compass's 10 Hz, so a line that comes early is not decimated away (docs/can-protocol.md
+        # "When data messages are sent"); the offline check below needs the very same samples.
+        env.gateway(sim.link, ["--protocol", "hmr3000", "--raw-field-rate", "50"])
         c = env.client
         self.assertIsNotNone(wait_heading(c, 10))
 
@@ -151,12 +154,17 @@ class E2eCtlCalibrate(unittest.TestCase):
 
         check_offline_calibration_of_the_log(self, log_path, env.calibration_file)
 
-        # Ctrl-C during the second (slow) swing: AbortCalibration, exit 130, old one active.
-        p, lines = start_ctl_until(["calibrate", "--no-commit", "--timeout", "60"],
-                                   r"^progress [12]\d %")
-        p.send_signal(signal.SIGINT)
-        rest, err = p.communicate(timeout=20)
-        self.assertEqual(p.returncode, 130, "".join(lines) + rest + err)
+        # Ctrl-C (the terminal's ^C) during the second (slow) swing, with compass-ctl on a
+        # terminal: the live screen, then AbortCalibration, exit 130, the old one active.
+        pid, fd = pty.fork()
+        if pid == 0:
+            os.execv(CTL, [CTL, "--can", "vcan0", "calibrate", "--timeout", "60"])
+        screen = read_pty_until(fd, r"sectors +([3-9]|1\d) of 16 pointed into", 40)
+        check_progress_screen(self, screen)
+        os.write(fd, b"\x03")
+        rest = read_pty_until(fd, None, 20)
+        _, status = os.waitpid(pid, 0)
+        self.assertEqual(os.waitstatus_to_exitcode(status), 130, rest)
         self.assertIn("AbortCalibration accepted", rest)
         s, r = gateway_state(c)
         self.assertEqual(s.named["State"], "Committed")
@@ -172,6 +180,46 @@ class E2eCtlCalibrate(unittest.TestCase):
         self.assertEqual(s.named["State"], "Committed")
         self.assertAlmostEqual(r["Alpha"], alpha_committed, delta=0.0005)
         self._ok = True
+
+
+def read_pty_until(fd, pattern, timeout):
+    """Text from a pty master until `pattern` matches (None: until the child closes it)."""
+    data = b""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        r, _, _ = select.select([fd], [], [], max(0.0, deadline - time.monotonic()))
+        if not r:
+            break
+        try:
+            chunk = os.read(fd, 65536)
+        except OSError:
+            break
+        if not chunk:
+            break
+        data += chunk
+        if pattern and re.search(pattern, data.decode("utf-8", "replace")):
+            return data.decode("utf-8", "replace")
+    text = data.decode("utf-8", "replace")
+    if pattern:
+        raise AssertionError(f"never saw {pattern!r} on the terminal: {text[-2000:]!r}")
+    return text
+
+
+def check_progress_screen(test, text):
+    """The calibrate screen on a terminal: redrawn in place, bar, advice, rose."""
+    screens = re.split(r"\x1b\[\d+F\x1b\[J", text)
+    test.assertGreaterEqual(len(screens), 4, "the screen is redrawn in place")
+    last = screens[-1]
+    print("calibrate screen:\n" + last)
+    test.assertIn("state      collecting samples", last)
+    test.assertRegex(last, r"progress   \[[█░]{30}\] +\d+ %")
+    test.assertRegex(last, r"only \d+° of the circle covered — keep turning")
+    test.assertRegex(last, r"time left  \d+ s")
+    rose = last[last.index("pointed into"):]
+    test.assertEqual(rose.count("◉"), 1, "the current heading's sector")
+    covered = int(re.search(r"sectors +(\d+) of 16", last).group(1))
+    test.assertEqual(rose.count("●"), covered - 1)
+    test.assertIn("\x1b[32m", last, "colours on a terminal")
 
 
 def check_report(test, path, result):

@@ -134,7 +134,7 @@ int run_calibrate(GatewayLink& link, const Output& out, const CommonSettings& c,
     if (!seen_collecting) continue;
     const ProgressSnapshot snap{*v.status, v.heading ? v.heading->heading_deg : std::nullopt,
                                 s.session_timeout_s - (link.now() - started)};
-    if (status_came && !out.terminal) {
+    if (status_came && (!out.terminal || out.json)) {
       if (auto line = lines.on_status(snap)) {
         out.text(*line + "\n");
         out.event(progress_json(snap));

@@ -40,7 +40,11 @@ std::string progress_line(const ProgressSnapshot& s) {
 }
 
 std::optional<std::string> ProgressLines::on_status(const ProgressSnapshot& s) {
-  if (s.status.state != can::CalibrationState::collecting || !s.status.progress_pct) {
+  // The status that ends the collection (Computing, then Ready) carries the last progress.
+  const auto st = s.status.state;
+  if ((st != can::CalibrationState::collecting && st != can::CalibrationState::computing &&
+       st != can::CalibrationState::ready) ||
+      !s.status.progress_pct) {
     return std::nullopt;
   }
   const int decile = static_cast<int>(std::floor(*s.status.progress_pct / 10.0 + 1e-9));

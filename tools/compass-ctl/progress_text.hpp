@@ -20,8 +20,9 @@ struct ProgressSnapshot {
   std::optional<double> time_left_s;  // of the session
 };
 
-// One line per decile of Progress reached (0 %, 10 %, ... 100 %); a status that skips deciles
-// gives one line for the highest reached.
+// One line per decile of Progress reached (0 %, 10 %, ... 100 %) while collecting, and by the
+// status that ends the collection (Computing or Ready, which carries the final progress); a
+// status that skips deciles gives one line for the highest reached.
 class ProgressLines {
  public:
   std::optional<std::string> on_status(const ProgressSnapshot& s);
