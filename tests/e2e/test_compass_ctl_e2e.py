@@ -334,21 +334,9 @@ def check_watch_on_a_pty(test):
     pid, fd = pty.fork()
     if pid == 0:
         os.execv(CTL, [CTL, "--can", "vcan0", "watch", "--duration", "4"])
-    data = b""
-    while True:
-        r, _, _ = select.select([fd], [], [], 10)
-        if not r:
-            break
-        try:
-            chunk = os.read(fd, 65536)
-        except OSError:
-            break
-        if not chunk:
-            break
-        data += chunk
+    text = read_pty_until(fd, None, 15)
     _, status = os.waitpid(pid, 0)
     test.assertEqual(os.waitstatus_to_exitcode(status), 0)
-    text = data.decode("utf-8", "replace")
     redraws = re.findall(r"\x1b\[(\d+)F\x1b\[J", text)
     test.assertGreaterEqual(len(redraws), 8, "the table is redrawn in place several times")
     screens = re.split(r"\x1b\[\d+F\x1b\[J", text)
