@@ -32,4 +32,3 @@ foreach(sub netmgmt nmea2000 j1939)
     add_subdirectory(${sub})
   endif()
 endforeach()
-cgw_gcc12_restrict_false_positive(dbc_writer.cpp)  # GCC bug 105329, cmake/CgwCompileOptions.cmake

@@ -11,16 +11,17 @@ target_compile_options(cgw_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wnon-virtual-dtor
   -Wold-style-cast -Wcast-align -Wdouble-promotion -Wformat=2 $<$<BOOL:${CGW_WERROR}>:-Werror>)
 
-# g++ 12 at -O2/-O3 reports -Wrestrict inside libstdc++'s char_traits.h (a memcpy "accessing
-# 9223372036854775810 or more bytes") for ordinary std::string concatenation: GCC bug 105329
-# (also filed as 105651), fixed in GCC 13. Switched off only for the sources where it fires, only
-# on g++ 12; every other warning stays an error there.
-function(cgw_gcc12_restrict_false_positive)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
-     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -Wno-restrict)
-  endif()
-endfunction()
+# g++ 12 at -O3 (Release) reports -Wrestrict inside libstdc++'s char_traits.h (a memcpy
+# "accessing 9223372036854775810 or more bytes") for ordinary std::string concatenation
+# (operator+ of a literal and a string): GCC bug 105329 (also filed as 105651), fixed in GCC 13.
+# It fires wherever the -O3 inliner meets that code, not in a fixed set of files: a per-file list
+# (dbc_writer.cpp, device_path_watch.cpp, j1939_profile.cpp) still missed atomic_file.cpp and
+# compass-sim's sentence_format.cpp, and would break Release again with the next concatenation.
+# Checked on each of those files: -O2 (RelWithDebInfo) and -Os (MinSizeRel) are clean, -O3
+# fires. So -Wrestrict is off exactly for g++ 12 in Release; every other warning stays an error
+# there, and -Wrestrict stays on in every other build type and with every other compiler.
+target_compile_options(cgw_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>,$<CONFIG:Release>>:-Wno-restrict>)
 
 # Sanitizers apply to everything built in the tree (libraries, tools and tests alike), since a
 # sanitized test linking an unsanitized library would miss the library's bugs.

@@ -77,4 +77,3 @@ install(CODE "
   set(CGW_STAGING_DIR \"${CMAKE_CURRENT_BINARY_DIR}\")
 ")
 install(SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/install_deployment.cmake)
-cgw_gcc12_restrict_false_positive(profiles/j1939_profile.cpp)  # GCC bug 105329, cmake/CgwCompileOptions.cmake

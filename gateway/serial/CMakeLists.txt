@@ -19,4 +19,3 @@ add_library(cgw::serial ALIAS cgw_serial)
 target_include_directories(cgw_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_serial PUBLIC Boost::headers Eigen3::Eigen Threads::Threads
                                  PRIVATE cgw::warnings)
-cgw_gcc12_restrict_false_positive(device_path_watch.cpp)  # GCC bug 105329, cmake/CgwCompileOptions.cmake
