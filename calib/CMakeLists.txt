@@ -3,16 +3,20 @@
 add_library(cgw_calib STATIC
   accel_check.cpp
   attitude.cpp
+  calibration_reference.cpp
   circle_fit.cpp
   compensation.cpp
   coverage.cpp
   coverage_tracker.cpp
+  cusum.cpp
   deviation.cpp
   ellipse_fit.cpp
   estimate.cpp
   estimator_options.cpp
+  field_disturbance.cpp
   in_plane_iron.cpp
   misalignment.cpp
+  mount_monitor.cpp
   noise_estimate.cpp
   paper_method.cpp
   plane_fit.cpp

@@ -42,6 +42,31 @@ void plane_angle_sigmas(const Eigen::Vector3d& normal, const Eigen::Vector3d& ei
   sigma_beta_rad = std::sqrt(std::max(0.0, jb.dot(cov * jb)));
 }
 
+namespace {
+
+std::optional<PlaneFit> fit_scatter(const Eigen::Matrix3d& scatter, const Eigen::Vector3d& mean,
+                                    std::size_t count, std::size_t dof) noexcept {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter);
+  if (es.info() != Eigen::Success) return std::nullopt;
+  const double n = static_cast<double>(count);
+  PlaneFit fit;
+  fit.samples = count;
+  fit.centroid = mean;
+  fit.eigenvalues = es.eigenvalues().cwiseMax(0.0);
+  fit.eigenvectors = es.eigenvectors();
+  Eigen::Vector3d normal = fit.eigenvectors.col(0);
+  if (normal.z() < 0.0) normal = -normal;
+  fit.normal = normal.normalized();
+  fit.residual_rms = std::sqrt(fit.eigenvalues(0) / n);
+  fit.noise_sigma = dof > 0 ? std::sqrt(fit.eigenvalues(0) / static_cast<double>(dof)) : 0.0;
+  fit.misalignment = misalignment_from_body_z(fit.normal);
+  plane_angle_sigmas(fit.normal, fit.eigenvalues, fit.eigenvectors, fit.noise_sigma,
+                     fit.sigma_alpha_rad, fit.sigma_beta_rad);
+  return fit;
+}
+
+}  // namespace
+
 std::optional<PlaneFit> fit_plane(std::span<const Eigen::Vector3d> points) noexcept {
   if (points.size() < 3) return std::nullopt;
   // Two passes: the scatter of centred points keeps its rounding relative to the swing's own
@@ -54,25 +79,55 @@ std::optional<PlaneFit> fit_plane(std::span<const Eigen::Vector3d> points) noexc
   NormalEquations3 sums;
   for (const auto& p : points)
     sums.add(p.x() - mean.x(), p.y() - mean.y(), p.z() - mean.z());
-  const Eigen::Matrix3d scatter = sums.a();
+  return fit_scatter(sums.a(), mean, points.size(), points.size() - 3);
+}
 
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(scatter);
-  if (es.info() != Eigen::Success) return std::nullopt;
+void PlaneSums::add(const Eigen::Vector3d& p) noexcept {
+  const Eigen::Vector3d d = p - origin;
+  ++count;
+  sum += d;
+  sum_outer += d * d.transpose();
+}
 
-  PlaneFit fit;
-  fit.samples = points.size();
-  fit.centroid = mean;
-  fit.eigenvalues = es.eigenvalues().cwiseMax(0.0);
-  fit.eigenvectors = es.eigenvectors();
-  Eigen::Vector3d normal = fit.eigenvectors.col(0);
-  if (normal.z() < 0.0) normal = -normal;
-  fit.normal = normal.normalized();
-  fit.residual_rms = std::sqrt(fit.eigenvalues(0) / n);
-  fit.noise_sigma = points.size() > 3 ? std::sqrt(fit.eigenvalues(0) / (n - 3.0)) : 0.0;
-  fit.misalignment = misalignment_from_body_z(fit.normal);
-  plane_angle_sigmas(fit.normal, fit.eigenvalues, fit.eigenvectors, fit.noise_sigma,
-                     fit.sigma_alpha_rad, fit.sigma_beta_rad);
-  return fit;
+void PlaneSums::merge(const PlaneSums& other) noexcept {
+  count += other.count;
+  sum += other.sum;
+  sum_outer += other.sum_outer;
+}
+
+Eigen::Vector3d PlaneSums::mean() const noexcept {
+  return count == 0 ? origin : Eigen::Vector3d(origin + sum / static_cast<double>(count));
+}
+
+Eigen::Matrix3d PlaneSums::scatter() const noexcept {
+  if (count == 0) return Eigen::Matrix3d::Zero();
+  return sum_outer - sum * sum.transpose() / static_cast<double>(count);
+}
+
+std::optional<PlaneFit> fit_plane(const PlaneSums& sums) noexcept {
+  if (sums.count < 3) return std::nullopt;
+  return fit_scatter(sums.scatter(), sums.mean(), sums.count, sums.count - 3);
+}
+
+void PooledScatter::add_group(const PlaneSums& group) noexcept {
+  if (group.count < 2) return;
+  scatter += group.scatter();
+  weighted_sum += group.mean() * static_cast<double>(group.count);
+  count += group.count;
+  ++groups;
+}
+
+void PooledScatter::merge(const PooledScatter& other) noexcept {
+  scatter += other.scatter;
+  weighted_sum += other.weighted_sum;
+  count += other.count;
+  groups += other.groups;
+}
+
+std::optional<PlaneFit> fit_plane(const PooledScatter& pooled) noexcept {
+  if (pooled.count < pooled.groups + 3) return std::nullopt;
+  return fit_scatter(pooled.scatter, pooled.weighted_sum / static_cast<double>(pooled.count),
+                     pooled.count, pooled.count - pooled.groups - 2);
 }
 
 }  // namespace cgw::calib

@@ -37,6 +37,45 @@ struct PlaneFit {
 // nullopt for fewer than 3 points. Points must be finite.
 std::optional<PlaneFit> fit_plane(std::span<const Eigen::Vector3d> points) noexcept;
 
+// The plane fit's sufficient statistics, so that samples can be accumulated one by one and
+// sets of them added or removed (the mount monitor's blocks of turning, calib/mount_monitor.hpp).
+// Sums are taken about a fixed `origin` chosen by the caller near the data (the first sample):
+// the scatter then keeps its rounding relative to the data's own spread.
+struct PlaneSums {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();        // sum of (p - origin)
+  Eigen::Matrix3d sum_outer = Eigen::Matrix3d::Zero();  // sum of (p - origin)(p - origin)^T
+
+  void add(const Eigen::Vector3d& p) noexcept;
+  // Adds another set's sums; both must share the origin.
+  void merge(const PlaneSums& other) noexcept;
+  Eigen::Vector3d mean() const noexcept;
+  Eigen::Matrix3d scatter() const noexcept;  // centred
+};
+
+// The same fit as fit_plane() from accumulated sums. nullopt for fewer than 3 samples.
+std::optional<PlaneFit> fit_plane(const PlaneSums& sums) noexcept;
+
+// One normal shared by several groups of samples, each with its own offset along it: the sum of
+// the groups' own centred scatters. A carrier turning on a tilted road turns about its own z
+// axis, so each turn's samples lie on a plane with the normal n = M e_z, but the plane's offset
+// (the vertical field seen through the road's tilt) changes from one turn to the next; pooling
+// the turns' centred scatters keeps n and drops the offsets.
+struct PooledScatter {
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d weighted_sum = Eigen::Vector3d::Zero();  // of the samples (for a centroid)
+  std::size_t count = 0;
+  std::size_t groups = 0;
+
+  void add_group(const PlaneSums& group) noexcept;  // groups of fewer than 2 samples are skipped
+  void merge(const PooledScatter& other) noexcept;
+};
+
+// The shared normal; noise from the smallest eigenvalue over count - groups - 2 degrees of
+// freedom. nullopt for fewer than 3 samples beyond one per group.
+std::optional<PlaneFit> fit_plane(const PooledScatter& pooled) noexcept;
+
 // 1-sigma uncertainties of (alpha, beta) for a normal estimated from a scatter with eigenvalues
 // lambda (ascending) and eigenvectors e, given the per-axis noise sigma. First-order
 // errors-in-variables perturbation of the smallest eigenvector:

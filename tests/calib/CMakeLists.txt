@@ -17,3 +17,7 @@ cgw_add_script_test(calib_compass_calibrate_cli
 cgw_add_unit_test(calib_method_comparison_test SOURCES method_comparison_test.cpp LIBS cgw::calib)
 cgw_add_unit_test(calib_candump_reader_test SOURCES candump_reader_test.cpp
                   LIBS cgw::compass_calibrate_core)
+cgw_add_unit_test(calib_mount_monitor_test SOURCES mount_monitor_test.cpp
+                  LIBS cgw::calib cgw::compass_sim_core)
+cgw_add_unit_test(calib_field_disturbance_test SOURCES field_disturbance_test.cpp
+                  LIBS cgw::calib cgw::compass_sim_core)

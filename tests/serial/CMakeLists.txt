@@ -13,6 +13,9 @@ cgw_add_unit_test(serial_reader_pty_test
 cgw_add_unit_test(compass_sim_test
   SOURCES compass_sim_test.cpp
   LIBS cgw::compass_sim_core)
+cgw_add_unit_test(compass_sim_drive_test
+  SOURCES compass_sim_drive_test.cpp
+  LIBS cgw::compass_sim_core)
 cgw_add_unit_test(compass_sim_e2e_test
   SOURCES compass_sim_e2e_test.cpp sim_process.cpp test_pty.cpp
   LIBS cgw::serial cgw::calib)

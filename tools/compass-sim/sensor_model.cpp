@@ -51,7 +51,13 @@ SensorModel::SensorModel(EarthField field, Mounting mounting, SensorErrors error
       sensor_from_body_(calib::sensor_from_body(mounting.tilt) * r3(mounting.yaw_offset_rad)),
       rng_(seed) {}
 
-TruthState SensorModel::truth(const CarrierPose& pose) const {
+void SensorModel::set_tilt_misalignment(const calib::Misalignment& tilt) noexcept {
+  mounting_.tilt = tilt;
+  sensor_from_body_ = calib::sensor_from_body(tilt) * r3(mounting_.yaw_offset_rad);
+}
+
+TruthState SensorModel::truth(const CarrierPose& pose,
+                              const Eigen::Vector3d& disturbance_nav_uT) const {
   const Eigen::Matrix3d c_bn = r3(pose.rotation_deg * kDeg) * r1(pose.plane_roll_deg * kDeg) *
                                r2(pose.plane_pitch_deg * kDeg);
   const double d = field_.declination_deg * kDeg;
@@ -61,7 +67,10 @@ TruthState SensorModel::truth(const CarrierPose& pose) const {
   t.pitch_deg = -std::asin(std::clamp(c_bn(0, 2), -1.0, 1.0)) / kDeg;
   t.roll_deg = std::atan2(c_bn(1, 2), c_bn(2, 2)) / kDeg;
   t.heading_true_deg = wrap360(std::atan2(c_bn(0, 1), c_bn(0, 0)) / kDeg);
-  t.field_body_uT = c_bn * m_n;
+  t.field_body_uT = c_bn * (m_n + disturbance_nav_uT);
+  t.alpha_deg = mounting_.tilt.alpha_rad / kDeg;
+  t.beta_deg = mounting_.tilt.beta_rad / kDeg;
+  t.disturbance_uT = disturbance_nav_uT.norm();
   t.field_sensor_uT =
       errors_.soft_iron * (sensor_from_body_ * t.field_body_uT) + errors_.hard_iron_uT;
   t.accel_sensor_g = sensor_from_body_ * (c_bn * Eigen::Vector3d(0.0, 0.0, -1.0));

@@ -9,6 +9,7 @@
 //   body frame           m_b = C_bn m_n
 //   sensor frame         m_s = M(alpha, beta) R3(yaw offset) m_b   M = Rx(beta) Ry(alpha) of
 //                                                                 calib/misalignment.hpp
+//   (a disturbance d_n adds to m_n before the rotations: it is a field like the earth's)
 //   what it measures     S m_s + h (soft iron S, hard iron h, sensor frame) + white noise
 //   accelerometer        f_s = M R3(yaw) C_bn (0, 0, -1) g (specific force at rest)
 //
@@ -54,6 +55,10 @@ struct TruthState {
   Eigen::Vector3d field_body_uT = Eigen::Vector3d::Zero();
   Eigen::Vector3d field_sensor_uT = Eigen::Vector3d::Zero();  // S m_s + h, no noise
   Eigen::Vector3d accel_sensor_g = Eigen::Vector3d::Zero();
+  // The mounting in force and the added (disturbing) field's strength, for the truth CSV.
+  double alpha_deg = 0.0;
+  double beta_deg = 0.0;
+  double disturbance_uT = 0.0;
 };
 
 // What the device computes, before quantisation.
@@ -69,10 +74,15 @@ class SensorModel {
  public:
   SensorModel(EarthField field, Mounting mounting, SensorErrors errors, std::uint64_t seed);
 
-  TruthState truth(const CarrierPose& pose) const;
+  // `disturbance_nav_uT`: a field added to the earth's (navigation frame), e.g. a passing truck.
+  TruthState truth(const CarrierPose& pose,
+                   const Eigen::Vector3d& disturbance_nav_uT = Eigen::Vector3d::Zero()) const;
   DeviceReading read(const TruthState& truth);  // draws noise: deterministic for a seed
 
   const EarthField& field() const noexcept { return field_; }
+  // A remount: the tilt misalignment changes, the yaw offset stays.
+  void set_tilt_misalignment(const calib::Misalignment& tilt) noexcept;
+  const Mounting& mounting() const noexcept { return mounting_; }
 
  private:
   EarthField field_;

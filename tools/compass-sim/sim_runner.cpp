@@ -8,11 +8,14 @@
 #include <poll.h>
 #include <thread>
 
+#include "calib/units.hpp"
 #include "tools/compass-sim/pty_device.hpp"
 #include "tools/compass-sim/truth_writer.hpp"
 
 namespace cgw::sim {
 namespace {
+
+using calib::kRadPerDeg;
 
 using WallClock = std::chrono::steady_clock;
 
@@ -112,7 +115,7 @@ class Simulation {
       for (const std::string& reply : r.replies)
         send_raw(reply + "\r\n");
       if (!r.answer.empty()) {
-        const TruthState truth = model_.truth(script_.at(t));
+        const TruthState truth = truth_at(t);
         const DeviceReading reading = model_.read(truth);
         for (Sentence s : r.answer)
           send_line(t, s, truth, reading);
@@ -121,8 +124,19 @@ class Simulation {
     if (commands_.size() > 1024) commands_.clear();  // a host sending garbage without line ends
   }
 
+  // The script's remounts take effect in the model when their time comes.
+  TruthState truth_at(double t) {
+    if (const MountChange* m = script_.mount_at(t); m != nullptr && m != applied_mount_) {
+      model_.set_tilt_misalignment({m->alpha_deg * kRadPerDeg, m->beta_deg * kRadPerDeg});
+      say("remount at t=" + fixed(t, 2) + " s: alpha " + fixed(m->alpha_deg, 3) + ", beta " +
+          fixed(m->beta_deg, 3) + " deg");
+      applied_mount_ = m;
+    }
+    return model_.truth(script_.at(t), script_.disturbance_nav_uT(t));
+  }
+
   void emit_epoch(double t, double period) {
-    const TruthState truth = model_.truth(script_.at(t));
+    const TruthState truth = truth_at(t);
     const DeviceReading reading = model_.read(truth);  // noise drawn every tick: seed-stable
     const std::vector<Sentence> sentences = device_.streaming_sentences();
     if (faults_.in_dropout(t) || sentences.empty()) return;
@@ -165,6 +179,7 @@ class Simulation {
   double next_tick_s_ = 0.0;
   std::string commands_;
   bool banner_pending_ = false;
+  const MountChange* applied_mount_ = nullptr;
 };
 
 }  // namespace

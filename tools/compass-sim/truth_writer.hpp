@@ -1,6 +1,7 @@
 // compass-sim --truth FILE: one CSV row per line actually sent, with the truth behind it
 // (carrier attitude, field in the carrier frame, field in the sensor frame before noise and
-// quantisation, the line itself). Flushed per row, so a killed simulator leaves whole rows.
+// quantisation, the mounting in force and any added field (script remount/disturb), the line).
+// Flushed per row, so a killed simulator leaves whole rows.
 #pragma once
 
 #include <fstream>
@@ -18,7 +19,8 @@ class TruthWriter {
 
   static constexpr std::string_view kHeader =
       "t_s,sentence,heading_true_deg,pitch_deg,roll_deg,field_body_x_uT,field_body_y_uT,"
-      "field_body_z_uT,field_sensor_x_uT,field_sensor_y_uT,field_sensor_z_uT,line";
+      "field_body_z_uT,field_sensor_x_uT,field_sensor_y_uT,field_sensor_z_uT,alpha_deg,beta_deg,"
+      "disturbance_uT,line";
 
  private:
   std::ofstream out_;
