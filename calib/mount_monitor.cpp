@@ -10,10 +10,15 @@
 namespace cgw::calib {
 namespace {
 
-// 1.4826 * median absolute deviation: the standard deviation of normal data, robust to the few
-// blocks that straddle a remount or a hill.
-double robust_sd(std::vector<double> v) noexcept {
-  if (v.size() < 2) return 0.0;
+// The standard deviation of a series of independent blocks from its successive differences:
+// 1.4826 / sqrt(2) * median |x[i] - x[i-1]|. A remount is one step in the series, so it spoils
+// one difference, where it would inflate the spread about the mean (or the median) of a window
+// that holds blocks from both mounts.
+double robust_sd(const std::vector<double>& series) noexcept {
+  if (series.size() < 2) return 0.0;
+  std::vector<double> v;
+  for (std::size_t i = 1; i < series.size(); ++i)
+    v.push_back(series[i] - series[i - 1]);
   const auto median = [](std::vector<double>& x) {
     const std::size_t mid = x.size() / 2;
     std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(mid), x.end());
@@ -23,10 +28,9 @@ double robust_sd(std::vector<double> v) noexcept {
     }
     return m;
   };
-  const double m = median(v);
   for (double& x : v)
-    x = std::abs(x - m);
-  return 1.4826 * median(v);
+    x = std::abs(x);
+  return 1.4826 / std::sqrt(2.0) * median(v);
 }
 
 double combined(double a, double b) noexcept {
@@ -156,6 +160,7 @@ bool MountMonitor::decide(std::size_t i) noexcept {
   const double turn_deg = 0.5 * std::abs(back_rate + ahead_rate) * dt;
   current_.turning_deg += turn_deg;
   status_.window_turning_deg += turn_deg;
+  status_.counters.turning_deg += turn_deg;
   if (current_.turning_deg < s_.block_turning_deg) return false;
   end_segment();
   close_block();

@@ -69,6 +69,7 @@ struct MountMonitorCounters {
   std::uint64_t accepted = 0;       // passed every gate
   std::uint64_t rejected_tilt = 0;  // turning but not level
   std::uint64_t blocks = 0;         // completed since the reference was set
+  double turning_deg = 0.0;         // accepted turning since the reference was set
 };
 
 struct MountMonitorStatus {

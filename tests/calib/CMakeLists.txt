@@ -21,3 +21,6 @@ cgw_add_unit_test(calib_mount_monitor_test SOURCES mount_monitor_test.cpp
                   LIBS cgw::calib cgw::compass_sim_core)
 cgw_add_unit_test(calib_field_disturbance_test SOURCES field_disturbance_test.cpp
                   LIBS cgw::calib cgw::compass_sim_core)
+# 1,000 simulated 30-min drives in-process: about 20-30 s on the build VM (docs/calibration.md).
+cgw_add_unit_test(calib_mount_monitor_monte_carlo_test SOURCES mount_monitor_monte_carlo_test.cpp
+                  LIBS cgw::calib cgw::compass_sim_core)
