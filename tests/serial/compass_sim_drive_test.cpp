@@ -138,8 +138,9 @@ TEST(DisturbScript, AddsTheFieldInItsDirectionForItsDuration) {
 }
 
 TEST(DriveScript, BadArgumentsThrow) {
-  for (const char* bad : {"drive", "drive 1 2 3", "drive -1", "drive 1 2.5", "remount 1",
-                          "remount 95 0", "disturb 5", "disturb 5 -1", "disturb 5 1 90"}) {
+  for (const char* bad :
+       {"drive", "drive 1 2 3", "drive -1", "drive 1441", "drive 1 2.5", "remount 1",
+        "remount 95 0", "disturb 5", "disturb 5 -1", "disturb 5 1 90"}) {
     EXPECT_THROW(MotionScript::parse(bad), std::invalid_argument) << bad;
   }
 }

@@ -241,5 +241,57 @@ TEST(SimNmea, ChecksumFaultsAndGarbageAreRejectedValidLinesArrive) {
   EXPECT_GT(c.rejected_for(RejectReason::non_printable), 0u);
 }
 
+// The script's remount and disturb, as the running simulator applies them: the truth CSV's
+// alpha_deg, beta_deg and disturbance_uT change at their moments, and the sensor-frame field
+// with them (issue 15).
+TEST(SimScript, RemountAndDisturbTakeEffectInTheTruthCsv) {
+  TempDir dir;
+  const std::string link = dir.path() + "/compass";
+  const std::string truth = dir.path() + "/truth.csv";
+  SimProcess sim(
+      {"--protocol",     "hmr3300", "--mode",       "M",
+       "--link",         link,      "--truth",      truth,
+       "--rate",         "8",       "--alpha",      "1",
+       "--beta",         "0",       "--script",     "wait 2; remount 2.5 -1; disturb 5 1; wait 3",
+       "--duration",     "4",       "--time-scale", "4",
+       "--start-on-open"});
+  ASSERT_TRUE(sim.line(0, 5000ms));
+  ReaderHarness h(reader_config(link, Protocol::hmr3300));
+  ASSERT_TRUE(h.wait_state(LinkState::disconnected, 1, 20000ms));
+  EXPECT_EQ(sim.wait_exit(5000ms), 0);
+  std::ifstream in(truth);
+  std::string row;
+  std::getline(in, row);
+  int before = 0, disturbed = 0, after = 0;
+  while (std::getline(in, row)) {
+    std::vector<std::string> cols;
+    std::stringstream ss(row);
+    std::string col;
+    while (std::getline(ss, col, ',') && cols.size() < 14)
+      cols.push_back(col);
+    ASSERT_EQ(cols.size(), 14u) << row;
+    const double t = std::stod(cols[0]), alpha = std::stod(cols[11]), beta = std::stod(cols[12]);
+    const double dist = std::stod(cols[13]);
+    if (t < 2.0) {
+      ++before;
+      EXPECT_DOUBLE_EQ(alpha, 1.0) << row;
+      EXPECT_DOUBLE_EQ(dist, 0.0) << row;
+    } else {
+      EXPECT_DOUBLE_EQ(alpha, 2.5) << row;
+      EXPECT_DOUBLE_EQ(beta, -1.0) << row;
+      if (t < 3.0) {
+        ++disturbed;
+        EXPECT_DOUBLE_EQ(dist, 5.0) << row;
+      } else {
+        ++after;
+        EXPECT_DOUBLE_EQ(dist, 0.0) << row;
+      }
+    }
+  }
+  EXPECT_GE(before, 12);
+  EXPECT_GE(disturbed, 6);
+  EXPECT_GE(after, 6);
+}
+
 }  // namespace
 }  // namespace cgw::serial::test

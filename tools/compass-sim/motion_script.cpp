@@ -171,6 +171,11 @@ MotionScript MotionScript::parse(std::string_view text, CarrierPose initial) {
     } else if (verb == "drive") {
       need(1, 2);
       const double minutes = duration(args[0]);
+      // A day at most: the drive is expanded into pieces up front (about 100 per hour).
+      if (minutes > 1440.0) {
+        throw std::invalid_argument("motion script: a drive of at most 1440 minutes, in '" +
+                                    command + "'");
+      }
       const double seed = args.size() > 1 ? args[1] : 1.0;
       if (seed < 0.0 || seed != std::floor(seed) || seed > 9.0e15) {
         throw std::invalid_argument("motion script: the seed must be a whole number in '" +

@@ -4,7 +4,7 @@
 // rotate A D   turn by A degrees (signed, clockwise positive) at a constant rate over D seconds
 // wait D       stay for D seconds
 // tilt P R     tilt the rotation plane to pitch P, roll R degrees at once (stays)
-// drive M [S]  M minutes of ordinary road driving, random with seed S (default 1): straight
+// drive M [S]  M (at most 1440) minutes of ordinary road driving, random with seed S (default 1): straight
 //              legs of 10-60 s and turns of 20-180 degrees either way at 5-25 deg/s, each on a
 //              road of its own grade (pitch, sigma 2 deg, within +-6) and banking (roll, sigma
 //              1.5 deg, within +-4), with engine/road vibration (a few tenths of a degree of
