@@ -467,39 +467,29 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
         every sample has its own bearing, so a tick whose 65256 equals the previous tick's
         repeats a sample.
 
-        KNOWN GATEWAY BUG (reported, not fixed here): J1939Profile::send_pgn takes g.latest
-        whenever the sensor is live, without the take-fresh check OutputMessages and the NMEA 2000
-        profile make, so such a tick repeats the previous bearing/pitch/roll, with SPN 3327
-        latency > 100 ms. While exactly that is seen the test is skipped (saying so); anything
-        else wrong fails it, and once the bug is fixed it guards the behaviour."""
+        The gateway's take-fresh check (J1939Profile::send_pgn) makes such a tick not-available.
+        Two not-available ticks in a row are equal too but repeat nothing: they are not counted.
+        (Counting them made this test skip itself under a loaded host as if the old bug were
+        back, where a stalled compass gave two empty ticks in a row.)"""
         raw, truth = self.capture(8, 7.5)
         t_turn = min(t for t, t_s, _ in truth if t_s >= self.HOLD_S + 0.3)
         ticks = [(vds, ssi) for vds, ssi in self.periodic_ticks(raw) if vds.t > t_turn]
         self.assertGreater(len(ticks), 30)
         repeats, fresh = [], 0
         for (v0, s0), (v1, s1) in zip(ticks, ticks[1:]):
+            bearing = self.dbc.decode(v1.can_id, v1.data)[1]["CompassBearing"]
+            if bearing is None:
+                continue  # not available: no sample, nothing repeated
             if v1.data == v0.data and s1.data[:6] == s0.data[:6]:
                 lat = [self.dbc.decode(f.can_id, f.data)[1]["RollAndPitchMeasurementLatency"]
                        for f in (s0, s1)]
                 repeats.append((v1, s1, lat))
-            elif self.dbc.decode(v1.can_id, v1.data)[1]["CompassBearing"] is not None:
+            else:
                 fresh += 1
         print(f"turn: {len(ticks)} ticks, {fresh} with a new sample, {len(repeats)} repeating "
               f"the previous one")
         # 8 samples a second: about 8 of every 10 ticks carry a new one.
         self.assertGreater(fresh, 0.65 * len(ticks))
-        if repeats:
-            # The known bug exactly: the same sample again, so older than in the previous tick
-            # (SPN 3327 larger, or beyond its 125 ms range).
-            def older(lat):
-                return lat[1] is None or (lat[0] is not None and lat[1] > lat[0])
-
-            if all(older(r[2]) for r in repeats):
-                self._ok = True
-                self.skipTest(f"KNOWN GATEWAY BUG: 65256/61459 repeat the previous sample in "
-                              f"{len(repeats)} of {len(ticks)} ticks, e.g. {repeats[0][0]} / "
-                              f"{repeats[0][1]} (SPN 3327 {repeats[0][2][0]} ms, then "
-                              f"{repeats[0][2][1]} ms)")
         self.assertEqual([(r[0].line, r[1].line, r[2]) for r in repeats], [],
                          "65256/61459 repeat a stale sample")
         self._ok = True
