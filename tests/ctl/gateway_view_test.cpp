@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tools/compass-ctl/view_text.hpp"
+
 namespace cgw::ctl {
 namespace {
 
@@ -31,6 +33,26 @@ TEST(GatewayView, RateIsFramesPerSecondOverTheWindow) {
   EXPECT_NEAR(v.of(can::MessageKind::compass_field).rate_hz(3.0), 10.0, 0.01);
   // Nothing new for longer than the window: no rate.
   EXPECT_EQ(v.of(can::MessageKind::compass_field).rate_hz(3.0 + kRateWindowS + 0.1), 0.0);
+}
+
+// `watch --json` names each message's rate as the catalog (and so the DBC) names the message.
+TEST(GatewayView, WatchJsonNamesRatesAsTheDbcAndCarriesTheDrops) {
+  const auto ids = can::default_scheme(false, 0);
+  GatewayView v;
+  can::GatewayDropsMsg d;
+  d.can_rx_dropped_kernel = 7;
+  d.commands_dropped_budget = 9;
+  for (int i = 0; i <= 10; ++i) {
+    v.apply(can::encode(can::CompassFieldMsg{1.0, 2.0, 3.0, 0}, ids), ids, 0.1 * i);
+    v.apply(can::encode(d, ids), ids, 0.1 * i);
+  }
+  const auto j = watch_json(v, 1.0);
+  ASSERT_TRUE(j.contains("rates_hz"));
+  EXPECT_NEAR(j["rates_hz"]["CompassField"].get<double>(), 10.0, 0.01);
+  EXPECT_TRUE(j["rates_hz"].contains("GatewayDrops"));
+  EXPECT_FALSE(j["rates_hz"].contains("CompassHeading")) << "only messages seen";
+  EXPECT_EQ(j["drops"]["can_rx_dropped_kernel"].get<int>(), 7);
+  EXPECT_EQ(j["drops"]["commands_dropped_budget"].get<int>(), 9);
 }
 
 TEST(GatewayHealthVerdict, NotSeenHealthyAndFaults) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "can/message_catalog.hpp"
 #include "can/number_text.hpp"
 #include "can/protocol_enum_names.hpp"
 
@@ -31,6 +32,13 @@ std::string result_line(const can::CalibrationResultMsg& r) {
                   (r.quality ? quality_words(*r.quality) : "n/a");
   s += r.active ? ", applied" : ", not applied";
   return s;
+}
+
+ordered_json drops_json(const can::GatewayDropsMsg& d) {
+  return {{"can_rx_dropped_kernel", d.can_rx_dropped_kernel},
+          {"commands_dropped_budget", d.commands_dropped_budget},
+          {"can_frames_dropped", d.can_frames_dropped},
+          {"commands_rejected", d.commands_rejected}};
 }
 
 }  // namespace
@@ -123,12 +131,7 @@ ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, dou
     j["reason"] = name(v.status->reason);
   }
   if (v.result) j["result"] = result_json(*v.result, std::nullopt);
-  if (v.drops) {
-    j["drops"] = {{"can_rx_dropped_kernel", v.drops->can_rx_dropped_kernel},
-                  {"commands_dropped_budget", v.drops->commands_dropped_budget},
-                  {"can_frames_dropped", v.drops->can_frames_dropped},
-                  {"commands_rejected", v.drops->commands_rejected}};
-  }
+  if (v.drops) j["drops"] = drops_json(*v.drops);
   return j;
 }
 
@@ -205,19 +208,11 @@ ordered_json watch_json(const GatewayView& v, double now_s) {
     const auto kind = static_cast<MessageKind>(k);
     if (kind == MessageKind::gateway_command || kind == MessageKind::gateway_command_ack) continue;
     if (v.stats[k].count == 0) continue;
-    static constexpr const char* kNames[] = {
-        "CompassHeading",    "CompassField",      "CompassFieldRaw",   "GatewayCommand",
-        "GatewayCommandAck", "CalibrationStatus", "CalibrationResult", "GatewayHealth",
-        "GatewayCounters",   "GatewayDrops"};
-    rates[kNames[k]] = v.stats[k].rate_hz(now_s);
+    // The catalog's (and so the DBC's) message name: one spelling of it.
+    rates[std::string(can::message_spec(kind).name)] = v.stats[k].rate_hz(now_s);
   }
   j["rates_hz"] = rates;
-  if (v.drops) {
-    j["drops"] = {{"can_rx_dropped_kernel", v.drops->can_rx_dropped_kernel},
-                  {"commands_dropped_budget", v.drops->commands_dropped_budget},
-                  {"can_frames_dropped", v.drops->can_frames_dropped},
-                  {"commands_rejected", v.drops->commands_rejected}};
-  }
+  if (v.drops) j["drops"] = drops_json(*v.drops);
   return j;
 }
 
