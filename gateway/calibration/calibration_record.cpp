@@ -21,7 +21,7 @@ bool operator==(const CalibrationRecord& a, const CalibrationRecord& b) noexcept
          a.misalignment == b.misalignment && a.sigma_alpha_rad == b.sigma_alpha_rad &&
          a.sigma_beta_rad == b.sigma_beta_rad && a.quality == b.quality && a.reasons == b.reasons &&
          a.samples == b.samples && a.coverage_deg == b.coverage_deg &&
-         same_in_plane_iron(a.in_plane_iron, b.in_plane_iron);
+         same_in_plane_iron(a.in_plane_iron, b.in_plane_iron) && a.swing == b.swing;
 }
 
 CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIdentity identity) {
@@ -36,7 +36,27 @@ CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIden
   r.samples = result.samples;
   r.coverage_deg = result.coverage_deg;
   r.in_plane_iron = result.in_plane_iron;
+  if (result.radius > 0.0) {
+    r.swing = SwingGeometry{.circle_centre_sensor_uT = result.circle_centre_sensor,
+                            .radius_uT = result.radius,
+                            .plane_offset_uT = result.plane_offset,
+                            .noise_sigma_uT = result.noise_sigma};
+  }
   return r;
+}
+
+std::optional<calib::CalibrationReference> integrity_reference(
+    const CalibrationRecord& record) noexcept {
+  if (!record.swing || !(record.swing->radius_uT > 0.0)) return std::nullopt;
+  calib::CalibrationReference ref;
+  ref.misalignment = record.misalignment;
+  ref.sigma_alpha_rad = record.sigma_alpha_rad;
+  ref.sigma_beta_rad = record.sigma_beta_rad;
+  ref.circle_centre_sensor = record.swing->circle_centre_sensor_uT;
+  ref.radius = record.swing->radius_uT;
+  ref.plane_offset = record.swing->plane_offset_uT;
+  ref.noise_sigma = record.swing->noise_sigma_uT;
+  return ref;
 }
 
 calib::CommittedCalibration to_committed(const CalibrationRecord& record,

@@ -1,5 +1,6 @@
 // A committed calibration as the gateway keeps it: the misalignment (alpha, beta) with its
-// 1-sigma uncertainty, the verdict, the optional in-plane iron terms, and the identity of the
+// 1-sigma uncertainty, the verdict, the optional in-plane iron terms, the field geometry of the
+// swing (what the integrity monitors compare live samples with), and the identity of the
 // compass it was measured on. It is what the durable store writes (gateway/persistence/
 // calibration_store.hpp), what the calibration session commits, and what the pipeline applies.
 //
@@ -13,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "calib/calibration_reference.hpp"
 #include "calib/calibration_result.hpp"
 #include "calib/compensation.hpp"
 
@@ -28,6 +32,21 @@ struct SensorIdentity {
   std::string sensor;
 
   friend bool operator==(const SensorIdentity&, const SensorIdentity&) = default;
+};
+
+// The local field as the compass saw it during the swing: the fitted circle's centre (SENSOR
+// frame), its in-plane radius, the plane's offset along body z and the field noise, microtesla.
+// The mount monitor and the field disturbance detector need it; the compensation does not.
+struct SwingGeometry {
+  Eigen::Vector3d circle_centre_sensor_uT = Eigen::Vector3d::Zero();
+  double radius_uT = 0.0;  // > 0
+  double plane_offset_uT = 0.0;
+  double noise_sigma_uT = 0.0;
+
+  bool operator==(const SwingGeometry& o) const noexcept {
+    return circle_centre_sensor_uT == o.circle_centre_sensor_uT && radius_uT == o.radius_uT &&
+           plane_offset_uT == o.plane_offset_uT && noise_sigma_uT == o.noise_sigma_uT;
+  }
 };
 
 struct CalibrationRecord {
@@ -46,6 +65,10 @@ struct CalibrationRecord {
   double coverage_deg = 0.0;
 
   std::optional<calib::InPlaneIron> in_plane_iron;  // microtesla, body x/y
+
+  // Absent in files written before the integrity monitors (they then have nothing to compare
+  // with until the next calibration).
+  std::optional<SwingGeometry> swing;
 };
 
 // Member-wise equality (calib::InPlaneIron has no operator==).
@@ -55,6 +78,11 @@ bool operator==(const CalibrationRecord& a, const CalibrationRecord& b) noexcept
 
 // The record a commit of `result` writes (committed_at unset: the store stamps it).
 CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIdentity identity);
+
+// What the integrity monitors compare with (calib/calibration_reference.hpp); nullopt when the
+// record holds no usable swing geometry.
+std::optional<calib::CalibrationReference> integrity_reference(
+    const CalibrationRecord& record) noexcept;
 
 // What the live compensation needs from a record.
 calib::CommittedCalibration to_committed(const CalibrationRecord& record,

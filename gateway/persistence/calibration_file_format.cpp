@@ -48,6 +48,16 @@ json iron_to_json(const calib::InPlaneIron& iron) {
   };
 }
 
+json swing_to_json(const SwingGeometry& g) {
+  const auto& c = g.circle_centre_sensor_uT;
+  return json{
+      {"circle_centre_sensor_uT", {c.x(), c.y(), c.z()}},
+      {"radius_uT", g.radius_uT},
+      {"plane_offset_uT", g.plane_offset_uT},
+      {"noise_sigma_uT", g.noise_sigma_uT},
+  };
+}
+
 // Reads payload fields with a precise complaint for the first bad one.
 class Reader {
  public:
@@ -163,6 +173,43 @@ std::optional<calib::InPlaneIron> iron_from_json(const json& j, Reader& outer) {
   return iron;
 }
 
+std::optional<Eigen::Vector3d> vector3(const json& v) {
+  if (!v.is_array() || v.size() != 3) return std::nullopt;
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number()) return std::nullopt;
+    out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
+    if (!std::isfinite(out[static_cast<Eigen::Index>(i)])) return std::nullopt;
+  }
+  return out;
+}
+
+std::optional<SwingGeometry> swing_from_json(const json& j, Reader& outer) {
+  if (!j.is_object()) {
+    outer.fail("swing", "is neither null nor an object");
+    return std::nullopt;
+  }
+  Reader r(j);
+  SwingGeometry g;
+  constexpr double kMaxField = 1e6;
+  if (const json* c = r.find("circle_centre_sensor_uT")) {
+    if (auto v = vector3(*c)) {
+      g.circle_centre_sensor_uT = *v;
+    } else {
+      r.fail("circle_centre_sensor_uT", "is not an array of 3 finite numbers");
+    }
+  }
+  g.radius_uT = r.number("radius_uT", 0.0, kMaxField);
+  g.plane_offset_uT = r.number("plane_offset_uT", -kMaxField, kMaxField);
+  g.noise_sigma_uT = r.number("noise_sigma_uT", 0.0, kMaxField);
+  if (r.ok() && !(g.radius_uT > 0.0)) r.fail("radius_uT", "is not positive");
+  if (!r.ok()) {
+    outer.fail("swing", ("has a bad member: " + r.error()).c_str());
+    return std::nullopt;
+  }
+  return g;
+}
+
 LoadResult problem(LoadProblem p, std::string detail) {
   LoadResult r;
   r.problem = p;
@@ -227,6 +274,11 @@ LoadResult decode_payload(const json& payload, const SensorIdentity& expected) {
   rec.coverage_deg = r.number("coverage_deg", 0.0, 360.0);
   if (const json* iron = r.find("in_plane_iron"); iron != nullptr && !iron->is_null()) {
     rec.in_plane_iron = iron_from_json(*iron, r);
+  }
+  // Optional: files written before the integrity monitors have no "swing" (still version 1:
+  // a reader that does not know the key ignores it, one that does reads its absence as unknown).
+  if (const auto swing = payload.find("swing"); swing != payload.end() && !swing->is_null()) {
+    rec.swing = swing_from_json(*swing, r);
   }
   if (!r.ok()) return problem(LoadProblem::invalid_content, r.error());
 
@@ -323,6 +375,7 @@ std::string encode_calibration(const CalibrationRecord& rec) {
       {"samples", static_cast<std::uint64_t>(rec.samples)},
       {"coverage_deg", rec.coverage_deg},
       {"in_plane_iron", rec.in_plane_iron ? iron_to_json(*rec.in_plane_iron) : json(nullptr)},
+      {"swing", rec.swing ? swing_to_json(*rec.swing) : json(nullptr)},
       {"written_by", std::string("compass-gateway ") + CGW_VERSION},
   };
   nlohmann::ordered_json doc;

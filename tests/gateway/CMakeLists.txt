@@ -10,7 +10,7 @@ cgw_add_unit_test(gateway_calibration_store_test
           utc_time_text_test.cpp
   LIBS cgw::gateway_core nlohmann_json::nlohmann_json)
 cgw_add_unit_test(gateway_calibration_session_test
-  SOURCES calibration_session_test.cpp wire_mapping_test.cpp
+  SOURCES calibration_session_test.cpp wire_mapping_test.cpp calibration_record_test.cpp
   LIBS cgw::gateway_core)
 cgw_add_unit_test(gateway_logging_test SOURCES logging_test.cpp counter_summary_test.cpp
   LIBS cgw::gateway_core)

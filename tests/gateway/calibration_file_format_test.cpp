@@ -61,6 +61,30 @@ TEST(CalibrationFileFormat, GoldenValidFileDecodesToItsValues) {
   EXPECT_FALSE(plain.record->in_plane_iron);
   EXPECT_EQ(plain.record->quality, calib::Quality::good);
   EXPECT_TRUE(plain.record->reasons.empty());
+  // Both were written before the integrity monitors: no swing geometry, nothing to monitor with.
+  EXPECT_FALSE(c.swing);
+  EXPECT_FALSE(integrity_reference(c));
+}
+
+TEST(CalibrationFileFormat, GoldenFileWithTheSwingGeometryDecodesIt) {
+  const LoadResult r =
+      decode_calibration(read_file(golden("calibration_valid_with_swing.json")), golden_identity());
+  ASSERT_EQ(r.problem, LoadProblem::none) << r.detail;
+  ASSERT_TRUE(r.record->swing);
+  const SwingGeometry& g = *r.record->swing;
+  EXPECT_EQ(g.circle_centre_sensor_uT, Eigen::Vector3d(0.75, -1.5, 42.25));
+  EXPECT_EQ(g.radius_uT, 19.875);
+  EXPECT_EQ(g.plane_offset_uT, 42.25);
+  EXPECT_EQ(g.noise_sigma_uT, 0.0625);
+
+  const auto ref = integrity_reference(*r.record);
+  ASSERT_TRUE(ref);
+  EXPECT_EQ(ref->misalignment, r.record->misalignment);
+  EXPECT_EQ(ref->sigma_beta_rad, r.record->sigma_beta_rad);
+  EXPECT_EQ(ref->radius, 19.875);
+  EXPECT_EQ(ref->plane_offset, 42.25);
+  EXPECT_EQ(ref->noise_sigma, 0.0625);
+  EXPECT_EQ(ref->circle_centre_sensor, g.circle_centre_sensor_uT);
 }
 
 struct Damaged {
@@ -97,6 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
         Damaged{"calibration_angle_out_of_range.json", LoadProblem::invalid_content, "alpha_deg"},
         Damaged{"calibration_missing_beta.json", LoadProblem::invalid_content, "beta_deg"},
         Damaged{"calibration_not_ours.json", LoadProblem::not_a_calibration_file, "format"},
+        Damaged{"calibration_swing_without_radius.json", LoadProblem::invalid_content, "radius_uT"},
         Damaged{"calibration_json_array.json", LoadProblem::not_a_calibration_file, "format"}));
 
 CalibrationRecord rich_record() {
@@ -114,6 +139,10 @@ CalibrationRecord rich_record() {
   iron.residual_rms = 0.05;
   iron.refinement_iterations = 3;
   r.in_plane_iron = iron;
+  r.swing = SwingGeometry{.circle_centre_sensor_uT = {1.0 / 3.0, -0.1, 41.7},
+                          .radius_uT = 20.0 / 3.0 * 3.0 + 0.1,
+                          .plane_offset_uT = -41.7,
+                          .noise_sigma_uT = 0.07};
   return r;
 }
 

@@ -39,6 +39,16 @@ VALID_PAYLOAD = {
 }
 
 
+# What a gateway that runs the integrity monitors adds: the swing's field geometry. The files
+# above are what older gateways wrote (no "swing"): they must still load, without it.
+SWING = {
+    "circle_centre_sensor_uT": [0.75, -1.5, 42.25],
+    "radius_uT": 19.875,
+    "plane_offset_uT": 42.25,
+    "noise_sigma_uT": 0.0625,
+}
+
+
 def canonical(payload):
     return json.dumps(payload, sort_keys=True, separators=(",", ":"), ensure_ascii=True)
 
@@ -69,6 +79,13 @@ def main():
     no_iron = copy.deepcopy(VALID_PAYLOAD)
     no_iron.update(in_plane_iron=None, quality="good", reasons=[], coverage_deg=360.0)
     write("calibration_valid_without_iron.json", text_of(document(no_iron)))
+
+    with_swing = copy.deepcopy(VALID_PAYLOAD)
+    with_swing["swing"] = SWING
+    write("calibration_valid_with_swing.json", text_of(document(with_swing)))
+    no_radius = copy.deepcopy(with_swing)
+    no_radius["swing"]["radius_uT"] = 0.0
+    write("calibration_swing_without_radius.json", text_of(document(no_radius)))
 
     # Damage of the kind a torn write or a bad SD card produces.
     write("calibration_truncated.json", valid[: len(valid) // 2])
