@@ -27,4 +27,4 @@ add_library(cgw_calib STATIC
 )
 add_library(cgw::calib ALIAS cgw_calib)
 target_include_directories(cgw_calib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cgw_calib PUBLIC Eigen3::Eigen PRIVATE cgw::warnings)
+target_link_libraries(cgw_calib PUBLIC Eigen3::Eigen Boost::headers PRIVATE cgw::warnings)

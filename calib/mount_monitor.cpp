@@ -51,7 +51,12 @@ std::optional<Eigen::Vector3d> sensor_down(const SensorTilt& tilt) noexcept {
 }
 
 MountMonitor::MountMonitor(MountMonitorSettings settings, CalibrationReference reference) noexcept
-    : s_(settings), cusum_alpha_(settings.cusum), cusum_beta_(settings.cusum) {
+    : s_(settings),
+      history_(static_cast<std::size_t>(
+                   std::ceil(2.0 * settings.rate_baseline_s * settings.expected_max_rate_hz)) +
+               8),
+      cusum_alpha_(settings.cusum),
+      cusum_beta_(settings.cusum) {
   set_reference(reference);
 }
 
@@ -98,6 +103,7 @@ bool MountMonitor::add(double t_s, const Eigen::Vector3d& field_sensor,
       history_.empty()
           ? heading_deg
           : history_.back().unwrapped_deg + wrap_180(heading_deg - history_.back().unwrapped_deg);
+  if (history_.full()) history_.set_capacity(std::max<std::size_t>(64, 2 * history_.capacity()));
   history_.push_back({t_s, unwrapped, field_sensor, tilt});
   // The tilt estimate takes every sample of the drive, straight legs too: the more road the
   // mean covers, the nearer its grades and banking average to level.

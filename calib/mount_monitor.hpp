@@ -22,6 +22,7 @@
 #include <optional>
 
 #include <Eigen/Core>
+#include <boost/circular_buffer.hpp>
 
 #include "calib/calibration_reference.hpp"
 #include "calib/compensation.hpp"
@@ -40,6 +41,8 @@ struct MountMonitorSettings {
   // about 1 deg per sample) would look like turning, and a rate only from the past would let
   // the first samples after a turn, on the next stretch of road and its own tilt, in.
   double rate_baseline_s = 1.0;
+  // The input rate the sample ring is sized for at construction (it grows beyond, once).
+  double expected_max_rate_hz = 128.0;
   // Carrier tilt allowed against the committed body z (device tilt), or the out-of-plane
   // residual it implies (radius * sin) when the device reports no tilt. Generous on purpose:
   // the pooled fit is not biased by a road's tilt (each turn keeps its own offset), but a gate
@@ -127,8 +130,10 @@ class MountMonitor {
   CalibrationReference ref_;
   Eigen::Vector3d n_ref_;
   Eigen::Matrix3d body_from_sensor_;
-  std::deque<Pending> history_;  // the samples within the rate baselines
-  std::size_t next_ = 0;         // the first undecided sample in history_
+  // The samples within the rate baselines: a ring that grows (doubling) only until it holds
+  // two baselines at the input's rate, so a sample costs no allocation after the first seconds.
+  boost::circular_buffer<Pending> history_;
+  std::size_t next_ = 0;  // the first undecided sample in history_
   PlaneSums segment_;
   Block current_;
   std::deque<Block> window_;

@@ -40,10 +40,12 @@ target_compile_definitions(cgw_gateway_core PRIVATE CGW_VERSION="${PROJECT_VERSI
 # The pipeline and the profiles (pure), and the Asio wiring.
 add_library(cgw_gateway STATIC
   pipeline/field_preference.cpp
+  pipeline/integrity_monitor.cpp
   pipeline/output_messages.cpp
   pipeline/rate_of_turn.cpp
   pipeline/reader_settings.cpp
   pipeline/sample_processor.cpp
+  pipeline/sample_tilt.cpp
   pipeline/sensor_mode_keeper.cpp
   profiles/command_budget.cpp
   profiles/j1939_profile.cpp

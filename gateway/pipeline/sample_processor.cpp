@@ -3,16 +3,9 @@
 #include <cmath>
 
 #include "calib/attitude.hpp"
+#include "gateway/pipeline/sample_tilt.hpp"
 
 namespace cgw::gateway {
-
-namespace {
-
-bool finite(const Eigen::Vector3d& v) noexcept {
-  return v.allFinite();
-}
-
-}  // namespace
 
 SampleProcessor::SampleProcessor(HeadingSettings settings) noexcept
     : settings_(settings), compensator_(calib::CommittedCalibration{}) {}
@@ -67,22 +60,16 @@ CarrierOutputs SampleProcessor::process(const serial::CompassSample& s) const no
   const bool pitch_ok = s.pitch_sensor_deg && !has(s.status, DeviceStatus::pitch_alarm);
   const bool roll_ok = s.roll_sensor_deg && !has(s.status, DeviceStatus::roll_alarm);
 
-  if (s.field_sensor_uT && finite(*s.field_sensor_uT) &&
-      !has(s.status, DeviceStatus::field_saturated)) {
-    out.field_sensor_uT = *s.field_sensor_uT;
-    calib::SensorTilt tilt;
-    if (pitch_ok && roll_ok) {
-      tilt.pitch_sensor_deg = s.pitch_sensor_deg;
-      tilt.roll_sensor_deg = s.roll_sensor_deg;
-    }
-    if (s.accel_sensor_g && finite(*s.accel_sensor_g)) tilt.accel_sensor = s.accel_sensor_g;
-    const calib::CarrierField cf = compensator_.compensate(*s.field_sensor_uT, tilt);
+  if (const Eigen::Vector3d* field = usable_field(s)) {
+    out.field_sensor_uT = *field;
+    const calib::SensorTilt tilt = sample_tilt(s);
+    const calib::CarrierField cf = compensator_.compensate(*field, tilt);
     out.field_body_uT = cf.field_body;
     set_output_heading(out, cf.heading_magnetic_deg, serial::HeadingReference::magnetic);
     out.level_assumed = !cf.tilt_compensated;
     if (iron_compensator_) {
       const double corrected =
-          iron_compensator_->compensate(*s.field_sensor_uT, tilt, false).heading_magnetic_deg;
+          iron_compensator_->compensate(*field, tilt, false).heading_magnetic_deg;
       out.deviation_east_deg = std::remainder(corrected - cf.heading_magnetic_deg, 360.0);
     }
     if (cf.carrier_tilt) {

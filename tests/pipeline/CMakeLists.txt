@@ -15,3 +15,8 @@ if(NOT CGW_SANITIZERS MATCHES "address")
     SOURCES per_line_allocation_test.cpp
     LIBS cgw::gateway)
 endif()
+
+# The integrity stage on compass-sim drives played in-process (issue 15).
+cgw_add_unit_test(pipeline_integrity_monitor_test
+  SOURCES integrity_monitor_test.cpp
+  LIBS cgw::gateway cgw::compass_sim_core)

@@ -1,5 +1,6 @@
 // Issue 12, "no per-line allocation": the path a serial line takes through the gateway — framing,
-// parsing, the heading-source lock, compensation with a committed calibration, and each
+// parsing, the heading-source lock, compensation with a committed calibration, the integrity
+// monitors (issue 15) against that calibration's swing, and each
 // profile's on-sample messages into the reused ProfileOutput, with the profile's timer ticks in
 // between — allocates nothing once its buffers have grown. It caught the TX schedule returning a
 // fresh vector of due messages on every tick (about 3 allocations per 10 ms tick). This executable
@@ -15,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gateway/pipeline/integrity_monitor.hpp"
 #include "gateway/pipeline/sample_processor.hpp"
 #include "gateway/profiles/make_profile.hpp"
 #include "gateway/serial/heading_source.hpp"
@@ -78,6 +80,7 @@ struct Counted {
   std::size_t frames = 0;
   std::size_t j1939_messages = 0;
   std::size_t allocations = 0;
+  std::uint64_t integrity_samples = 0;  // what the mount monitor took in
 };
 
 // Feeds `blocks` reads of 64 lines each, as the reader delivers a 4 KB read, and counts
@@ -108,6 +111,13 @@ Counted run(ProfileKind kind, TxMode mode, int blocks) {
   iron.semi_minor = 48.0;
   processor.set_calibration(calib::CommittedCalibration{{0.01, -0.02}, iron, true, false},
                             CompensationMethod::exact);
+  IntegrityMonitor integrity;
+  calib::CalibrationReference swing;
+  swing.misalignment = {0.01, -0.02};
+  swing.radius = 196.0;
+  swing.plane_offset = 173.0;
+  swing.noise_sigma = 0.3;
+  integrity.set_reference(swing);
 
   std::vector<std::string> reads;
   for (int b = 0; b < blocks; ++b)
@@ -148,6 +158,7 @@ Counted run(ProfileKind kind, TxMode mode, int blocks) {
           if (!s || !lock.admit(*s).use) return;
           tick_until(t);
           const CarrierOutputs o = processor.process(*s);
+          integrity.on_sample(*s);
           latest = o;
           out.clear();
           profile->on_sample(o, o.sample_time, out);
@@ -161,6 +172,7 @@ Counted run(ProfileKind kind, TxMode mode, int blocks) {
   }
   g_counting = false;
   c.allocations = g_allocations;
+  c.integrity_samples = integrity.report().mount.counters.samples;
   return c;
 }
 
@@ -177,6 +189,7 @@ TEST(PerLineAllocation, TheCountingAllocatorSeesAnAllocation) {
 TEST(PerLineAllocation, NativeOnSampleAllocatesNothingPerLine) {
   const Counted c = run(ProfileKind::native, TxMode::on_sample, 8);
   EXPECT_EQ(c.samples, 7u * 64u);
+  EXPECT_EQ(c.integrity_samples, 8u * 64u) << "every line went through the integrity monitors";
   EXPECT_GE(c.frames, c.samples) << "each line put at least its CompassHeading on the bus";
   EXPECT_EQ(c.allocations, 0u);
 }
