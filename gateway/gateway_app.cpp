@@ -23,6 +23,8 @@
 #include "gateway/persistence/atomic_file.hpp"
 #include "gateway/persistence/calibration_store.hpp"
 #include "gateway/pipeline/field_preference.hpp"
+#include "gateway/pipeline/integrity_log_text.hpp"
+#include "gateway/pipeline/integrity_monitor.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/reader_settings.hpp"
 #include "gateway/pipeline/sample_processor.hpp"
@@ -160,6 +162,25 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   void apply(const CalibrationRecord& record) {
     processor_.set_calibration(to_committed(record, config_.output.iron_correction),
                                config_.output.compensation);
+    integrity_.set_reference(integrity_reference(record));
+    if (!integrity_.report().reference_known) {
+      log_->info(
+          "integrity: the calibration holds no swing geometry (written before the integrity "
+          "monitors); mount and disturbance monitoring start with the next calibration");
+    }
+  }
+
+  void run_integrity(const serial::CompassSample& s) {
+    const IntegrityChanges changes = integrity_.on_sample(s);
+    if (!changes.any() || !integrity_.reference()) return;
+    for (const LogLine& l :
+         integrity_log_lines(changes, integrity_.report(), *integrity_.reference())) {
+      if (l.severity == LogSeverity::warning) {
+        log_->warn("{}", l.text);
+      } else {
+        log_->info("{}", l.text);
+      }
+    }
   }
 
   // --- inputs ------------------------------------------------------------------------------
@@ -169,6 +190,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     // Attitude and field sentences from one device (HMR3000 HPR + XDR): field wins.
     if (!field_preference_.accept(kind, s.arrival)) return;
     const CarrierOutputs out = processor_.process(s);
+    run_integrity(s);
     sensor_state_.on_sample(out.device_alarm);
     latest_ = out;
     // On-sample profiles send this sample's frames now; `now` is the sample's own time (one
@@ -527,6 +549,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
   SensorIdentity identity_;
   CalibrationStore store_;
   SampleProcessor processor_;
+  IntegrityMonitor integrity_;
   Clock::time_point started_;
   std::filesystem::path address_file_;  // what a claiming profile keeps across restarts
   std::unique_ptr<profiles::NetworkProfile> profile_;

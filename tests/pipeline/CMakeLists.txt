@@ -18,5 +18,5 @@ endif()
 
 # The integrity stage on compass-sim drives played in-process (issue 15).
 cgw_add_unit_test(pipeline_integrity_monitor_test
-  SOURCES integrity_monitor_test.cpp
+  SOURCES integrity_monitor_test.cpp integrity_log_text_test.cpp
   LIBS cgw::gateway cgw::compass_sim_core)
