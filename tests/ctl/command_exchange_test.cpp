@@ -20,7 +20,8 @@ can_frame ack(const can::IdScheme& ids, Opcode op, std::uint8_t seq, CommandResu
 
 TEST(CommandExchange, SendsTheCommandAndEndsOnItsAck) {
   const auto ids = can::default_scheme(false, 3);
-  CommandExchange ex(ids, can::kDefaultToolAddress);
+  const auto profile = make_native_profile(ids);
+  CommandExchange ex(*profile, can::kDefaultToolAddress);
   const can_frame f = ex.start(Opcode::start_calibration, 120, 17, 10.0);
   const auto cmd = can::decode_gateway_command(f, ids);
   ASSERT_EQ(cmd.status, can::CommandFrameStatus::ok);
@@ -37,7 +38,8 @@ TEST(CommandExchange, SendsTheCommandAndEndsOnItsAck) {
 
 TEST(CommandExchange, IgnoresAcksOfOtherSequencesOpcodesAndNodes) {
   const auto ids = can::default_scheme(false, 3);
-  CommandExchange ex(ids, can::kDefaultToolAddress);
+  const auto profile = make_native_profile(ids);
+  CommandExchange ex(*profile, can::kDefaultToolAddress);
   ex.start(Opcode::abort_calibration, 0, 5, 0.0);
   EXPECT_FALSE(ex.on_frame(ack(ids, Opcode::abort_calibration, 6, CommandResult::ok), 0.1).done);
   EXPECT_FALSE(ex.on_frame(ack(ids, Opcode::commit_calibration, 5, CommandResult::ok), 0.1).done);
@@ -53,7 +55,8 @@ TEST(CommandExchange, IgnoresAcksOfOtherSequencesOpcodesAndNodes) {
 
 TEST(CommandExchange, RetriesTheSameFrameOnAMissingAckThenGivesUp) {
   const auto ids = can::default_scheme(false, 0);
-  CommandExchange ex(ids, can::kDefaultToolAddress, RetryPolicy{0.5, 3});
+  const auto profile = make_native_profile(ids);
+  CommandExchange ex(*profile, can::kDefaultToolAddress, RetryPolicy{0.5, 3});
   const can_frame first = ex.start(Opcode::revert_calibration, 42, 200, 1.0);
   EXPECT_FALSE(ex.on_tick(1.4).send);  // not yet
   const auto again = ex.on_tick(1.5);
@@ -72,7 +75,8 @@ TEST(CommandExchange, RetriesTheSameFrameOnAMissingAckThenGivesUp) {
 
 TEST(CommandExchange, AnAckAfterARetryCountsTheAttempts) {
   const auto ids = can::default_scheme(false, 0);
-  CommandExchange ex(ids, can::kDefaultToolAddress);
+  const auto profile = make_native_profile(ids);
+  CommandExchange ex(*profile, can::kDefaultToolAddress);
   ex.start(Opcode::commit_calibration, 0, 9, 0.0);
   ASSERT_TRUE(ex.on_tick(0.6).send);
   const auto step = ex.on_frame(ack(ids, Opcode::commit_calibration, 9, CommandResult::ok), 0.7);
@@ -82,7 +86,8 @@ TEST(CommandExchange, AnAckAfterARetryCountsTheAttempts) {
 
 TEST(CommandExchange, ExtendedIdsTakeOnlyAcksAddressedToOurToolAddress) {
   const auto ids = can::default_scheme(true, 7);
-  CommandExchange ex(ids, 0x80);
+  const auto profile = make_native_profile(ids);
+  CommandExchange ex(*profile, 0x80);
   const can_frame f = ex.start(Opcode::request_status, 0, 1, 0.0);
   EXPECT_EQ(f.can_id & CAN_EFF_MASK, 0x18EF0780u);
   EXPECT_FALSE(ex.on_frame(ack(ids, Opcode::request_status, 1, CommandResult::ok, 0x81), 0.1).done);

@@ -1,14 +1,12 @@
 #include "tools/compass-ctl/command_exchange.hpp"
 
-#include "can/messages.hpp"
-
 namespace cgw::ctl {
 
 can_frame CommandExchange::start(can::Opcode op, std::int32_t argument, std::uint8_t sequence,
                                  double now_s) {
   op_ = op;
   sequence_ = sequence;
-  frame_ = can::encode(can::GatewayCommandMsg{op, sequence, argument}, ids_, tool_);
+  frame_ = profile_->command_frame(can::GatewayCommandMsg{op, sequence, argument}, tool_);
   attempts_ = 1;
   deadline_s_ = now_s + policy_.ack_timeout_s;
   running_ = true;
@@ -17,12 +15,7 @@ can_frame CommandExchange::start(can::Opcode op, std::int32_t argument, std::uin
 
 ExchangeStep CommandExchange::on_frame(const can_frame& f, double now_s) {
   if (!running_) return {};
-  const auto id = can::identify(f.can_id, ids_);
-  if (!id || id->kind != can::MessageKind::gateway_command_ack || id->node_id != ids_.node_id) {
-    return on_tick(now_s);
-  }
-  if (ids_.extended && id->peer != tool_) return on_tick(now_s);
-  const auto ack = can::decode<can::GatewayCommandAckMsg>(f, ids_);
+  const auto ack = profile_->ack_in(f, tool_);
   if (!ack || ack->sequence != sequence_ || ack->opcode != op_) return on_tick(now_s);
   running_ = false;
   return {std::nullopt, CommandOutcome{true, ack->result, attempts_}};

@@ -2,7 +2,8 @@
 // send, on_frame() and on_tick() are fed with received frames and `now` (seconds, monotonic)
 // and say when to send again — the same frame, same Sequence, so a gateway log shows one
 // command tried several times — and when it is over (acked, or no answer after the last try).
-// With 29-bit identifiers only an ack addressed to our tool address counts.
+// The profile (ctl_profile.hpp) frames the command and recognises the ack: with 29-bit
+// identifiers only an ack addressed to our tool address counts.
 #pragma once
 
 #include <cstdint>
@@ -10,8 +11,8 @@
 
 #include <linux/can.h>
 
-#include "can/id_scheme.hpp"
 #include "can/protocol_enums.hpp"
+#include "tools/compass-ctl/ctl_profile.hpp"
 
 namespace cgw::ctl {
 
@@ -33,8 +34,9 @@ struct ExchangeStep {
 
 class CommandExchange {
  public:
-  CommandExchange(can::IdScheme ids, std::uint8_t tool_address, RetryPolicy policy = {})
-      : ids_(ids), tool_(tool_address), policy_(policy) {}
+  // `profile` must outlive the exchange.
+  CommandExchange(const CtlProfile& profile, std::uint8_t tool_address, RetryPolicy policy = {})
+      : profile_(&profile), tool_(tool_address), policy_(policy) {}
 
   can_frame start(can::Opcode op, std::int32_t argument, std::uint8_t sequence, double now_s);
   ExchangeStep on_frame(const can_frame& f, double now_s);
@@ -47,7 +49,7 @@ class CommandExchange {
   int attempts() const { return attempts_; }
 
  private:
-  can::IdScheme ids_;
+  const CtlProfile* profile_;
   std::uint8_t tool_;
   RetryPolicy policy_;
   can::Opcode op_ = can::Opcode::request_status;

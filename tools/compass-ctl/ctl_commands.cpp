@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "can/number_text.hpp"
 #include "can/protocol_enum_names.hpp"
 #include "tools/compass-ctl/ctl_words.hpp"
 #include "tools/compass-ctl/progress_text.hpp"
@@ -62,18 +63,87 @@ void Output::text(const std::string& s) const {
   if (!json) *out << s << std::flush;
 }
 
+namespace {
+
+std::string hex_name(std::uint64_t name) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string s = "0x";
+  for (int shift = 60; shift >= 0; shift -= 4)
+    s += kDigits[(name >> shift) & 0xF];
+  return s;
+}
+
+// The longest a claim of the tool's address may take: 250 ms per contested address, a few.
+constexpr double kToolClaimAllowanceS = 2.0;
+
+}  // namespace
+
+int find_gateway(GatewayLink& link, const Output& out, const CommonSettings& c,
+                 std::optional<std::uint8_t> given, bool claim) {
+  auto& profile = link.profile();
+  if (given) {
+    // Still ask for the claims: the tool must know which addresses are taken before it claims.
+    if (claim) link.discover(link.now() + kDiscoveryLingerS);
+  } else {
+    const auto found = link.discover(c.timeout_s);
+    if (g_interrupted) return kExitInterrupted;
+    if (found.empty()) {
+      const std::string words = "no compass-gateway claimed an address within " +
+                                can::fixed_decimal(link.now(), 1) + " s (" +
+                                std::string(profile.name()) + " NAME with manufacturer code " +
+                                std::to_string(profile.network()->manufacturer_code) +
+                                "); give its address with --node-id";
+      out.event({{"event", "error"}, {"words", words}});
+      out.text(words + "\n");
+      return kExitNotSeen;
+    }
+    if (found.size() > 1) {
+      std::string words = std::to_string(found.size()) + " compass-gateways on the bus, at";
+      for (const auto& g : found)
+        words += " " + std::to_string(g.address) + " (NAME " + hex_name(g.name) + ")";
+      words += ": say which with --node-id";
+      out.event({{"event", "error"}, {"words", words}});
+      std::cerr << "compass-ctl: " << words << "\n";
+      return kExitUsage;
+    }
+    profile.set_gateway(found.front().address);
+    out.event({{"event", "gateway"},
+               {"address", found.front().address},
+               {"name", hex_name(found.front().name)}});
+  }
+  if (!claim) return kExitOk;
+  if (!link.claim_tool_address(link.now() + kToolClaimAllowanceS)) {
+    if (g_interrupted) return kExitInterrupted;
+    const std::string words =
+        "could not claim an address for the tool (all taken by higher-priority NAMEs)";
+    out.event({{"event", "error"}, {"words", words}});
+    out.text(words + "\n");
+    return kExitNotSeen;
+  }
+  out.event({{"event", "tool_address"}, {"address", *link.tool_address()}});
+  return kExitOk;
+}
+
 int run_status(GatewayLink& link, const Output& out, const CommonSettings& c) {
-  // RequestStatus makes the gateway send CalibrationStatus and CalibrationResult now; its ack
-  // is not needed (an old gateway is still judged by its GatewayHealth).
-  link.command(Opcode::request_status, 0);
   auto& v = link.view();
-  link.pump(c.timeout_s, [&](MessageKind) { return v.health && v.status && v.result; });
-  const HealthVerdict verdict = judge(v);
-  const double waited = verdict.health == Health::not_seen
-                            ? link.now()
-                            : v.of(MessageKind::gateway_health).last_s.value_or(link.now());
+  auto& profile = link.profile();
+  if (profile.network()) {
+    // Requests from the null address: status only listens, it claims no address.
+    for (const auto pgn : profile.status_requests())
+      link.request(pgn);
+  } else {
+    // RequestStatus makes the gateway send CalibrationStatus and CalibrationResult now; its ack
+    // is not needed (an old gateway is still judged by its GatewayHealth).
+    link.command(Opcode::request_status, 0);
+  }
+  link.pump(c.timeout_s, [&](MessageKind) { return profile.status_complete(v, link.now()); });
+  const HealthVerdict verdict = profile.judge(v, link.now());
+  const double waited =
+      verdict.health == Health::not_seen
+          ? link.now()
+          : v.of(MessageKind::gateway_health).last_s.value_or(v.first_seen_s.value_or(link.now()));
   out.event(status_json(v, verdict, waited));
-  out.text(render_status(v, verdict, waited, out.where));
+  out.text(render_status(v, verdict, waited, out.where, profile.awaited()));
   switch (verdict.health) {
     case Health::healthy:
       return kExitOk;

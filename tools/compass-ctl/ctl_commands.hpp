@@ -43,6 +43,13 @@ struct CommonSettings {
 bool report_command(GatewayLink& link, const Output& out, can::Opcode op, std::int32_t argument,
                     CommandOutcome& outcome);
 
+// NMEA 2000 / J1939, before any subcommand: the gateway's address, given (--node-id) or found
+// by its NAME among the address claims (exit 1 when none claimed within the timeout, 2 when
+// several did: --node-id must say which); then, when `claim` (a subcommand that sends commands),
+// the tool's own address claimed (exit 1 when none could be had).
+int find_gateway(GatewayLink& link, const Output& out, const CommonSettings& c,
+                 std::optional<std::uint8_t> given, bool claim);
+
 int run_status(GatewayLink& link, const Output& out, const CommonSettings& c);
 int run_simple_command(GatewayLink& link, const Output& out, can::Opcode op, std::int32_t argument);
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string_view>
 
+#include "can/j1939/gateway_dtcs.hpp"
 #include "can/protocol_enum_names.hpp"
 
 namespace cgw::ctl {
@@ -212,6 +213,33 @@ AckVerdict interpret_ack(Opcode op, CommandResult result, int attempts,
                       state_words(*state_after) + ")"};
   }
   return {false, ack_words(op, result, state_after)};
+}
+
+std::string controller_state_words(can::n2k::ControllerState s) {
+  switch (s) {
+    case can::n2k::ControllerState::error_active:
+      return "error active (normal)";
+    case can::n2k::ControllerState::error_passive:
+      return "error passive";
+    case can::n2k::ControllerState::bus_off:
+      return "bus off";
+    case can::n2k::ControllerState::not_available:
+      return "not available";
+  }
+  return "unknown";
+}
+
+std::string dtc_words(std::uint32_t spn, std::uint8_t fmi) {
+  const auto f = can::j1939::fault_of(spn, fmi);
+  const std::string code = "SPN " + std::to_string(spn) + " FMI " + std::to_string(fmi);
+  return f ? std::string(can::j1939::fault_code(*f).text) + " (" + code + ")"
+           : "DTC " + code + " (not one of the gateway's)";
+}
+
+bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi) {
+  using can::j1939::Fault;
+  const auto f = can::j1939::fault_of(spn, fmi);
+  return !f || (*f != Fault::no_calibration && *f != Fault::calibration_poor);
 }
 
 }  // namespace cgw::ctl

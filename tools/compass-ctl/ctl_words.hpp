@@ -4,9 +4,11 @@
 // come from can/protocol_enum_names.hpp. Angles in degrees.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
+#include "can/nmea2000/n2k_enums.hpp"
 #include "can/protocol_enums.hpp"
 
 namespace cgw::ctl {
@@ -20,6 +22,14 @@ std::string sensor_words(can::SensorState s);
 std::string bus_words(can::BusState s);
 std::string calibration_file_words(can::CalibrationFileState s);
 std::string quality_words(can::Quality q);
+// NMEA 2000 Heartbeat controller state ("error passive").
+std::string controller_state_words(can::n2k::ControllerState s);
+// A J1939 DM1 DTC in words: the gateway's own (docs/j1939.md "DTCs") by name, with SPN and FMI.
+std::string dtc_words(std::uint32_t spn, std::uint8_t fmi);
+// Whether an active DTC makes `status` report a fault: all of the gateway's but those about the
+// calibration itself (none, stale, poor: the gateway works, uncompensated or less accurate),
+// and any DTC that is not the gateway's.
+bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi);
 
 // What an ack means for the operator. `state` is the calibration state last seen from the
 // gateway (explains RejectedInState); `attempts` > 1 means earlier frames went unanswered, so a

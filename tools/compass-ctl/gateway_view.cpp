@@ -1,5 +1,6 @@
 #include "tools/compass-ctl/gateway_view.hpp"
 
+#include "can/message_catalog.hpp"
 #include "tools/compass-ctl/ctl_words.hpp"
 
 namespace cgw::ctl {
@@ -64,14 +65,31 @@ std::optional<can::MessageKind> GatewayView::apply(const can_frame& f, const can
       return std::nullopt;
   }
   if (!ok) return std::nullopt;
-  if (!first_seen_s) first_seen_s = now_s;
-  auto& s = stats[static_cast<std::size_t>(id->kind)];
+  if (id->kind == can::MessageKind::compass_heading && heading->heading_deg) {
+    heading_value_s = now_s;
+  }
+  note(id->kind, can::message_spec(id->kind).name, now_s);
+  return id->kind;
+}
+
+namespace {
+
+void count(MessageStats& s, double now_s) {
   ++s.count;
   s.last_s = now_s;
   s.recent_s.push_back(now_s);
   while (!s.recent_s.empty() && s.recent_s.front() < now_s - kRateWindowS)
     s.recent_s.pop_front();
-  return id->kind;
+}
+
+}  // namespace
+
+void GatewayView::note(std::optional<can::MessageKind> kind, std::string_view name, double now_s) {
+  if (!first_seen_s) first_seen_s = now_s;
+  if (kind) count(stats[static_cast<std::size_t>(*kind)], now_s);
+  auto it = by_name.find(name);
+  if (it == by_name.end()) it = by_name.emplace(std::string(name), MessageStats{}).first;
+  count(it->second, now_s);
 }
 
 HealthVerdict judge(const GatewayView& v) {

@@ -2,11 +2,17 @@
 // native message of the node, when it came, and how often each message arrives. Pure: frames and
 // `now` (seconds on any monotonic clock) in, no sockets. A verdict on the gateway's health (for
 // `compass-ctl status`) is derived from it. Units as in can/messages.hpp (degrees, µT).
+//
+// The native protocol's frames are folded in by apply(); the NMEA 2000 and J1939 profiles fold
+// theirs through their CtlProfile (ctl_profile.hpp) into the same fields, plus what only they
+// send (the NMEA 2000 Heartbeat, the J1939 DM1). Rates are kept per native kind (for the lines
+// of `watch`) and per message name as the profile's catalog spells it (for --json).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,7 +20,9 @@
 #include <linux/can.h>
 
 #include "can/id_scheme.hpp"
+#include "can/j1939/diagnostics.hpp"
 #include "can/messages.hpp"
+#include "can/nmea2000/standard_pgns.hpp"
 
 namespace cgw::ctl {
 
@@ -38,12 +46,24 @@ struct GatewayView {
   std::optional<can::GatewayHealthMsg> health;
   std::optional<can::GatewayCountersMsg> counters;
   std::optional<can::GatewayDropsMsg> drops;
+  std::optional<can::n2k::Heartbeat> heartbeat;      // NMEA 2000 only
+  std::optional<can::j1939::DiagnosticMessage> dm1;  // J1939 only: the active DTCs
+  // When a heading with a value last came (NMEA 2000 sends "unknown" while the compass is gone).
+  std::optional<double> heading_value_s;
+  // Whether `heading` carries the gateway's compensated/sensor flags (NMEA 2000's 127250 has
+  // none: they are not shown then).
+  bool heading_flags_known = true;
   std::array<MessageStats, can::kMessageKindCount> stats;
+  std::map<std::string, MessageStats, std::less<>> by_name;  // catalog name -> arrivals
   std::optional<double> first_seen_s;
 
   // Folds one frame in; returns which message it was (nullopt: not one of this node's, or a
   // command/ack, which the command exchange handles).
   std::optional<can::MessageKind> apply(const can_frame& f, const can::IdScheme& ids, double now_s);
+
+  // Counts one message of the gateway: `name` as its catalog names it, `kind` the native message
+  // it updated (if any).
+  void note(std::optional<can::MessageKind> kind, std::string_view name, double now_s);
 
   const MessageStats& of(can::MessageKind k) const { return stats[static_cast<std::size_t>(k)]; }
 };
@@ -52,9 +72,11 @@ enum class Health : std::uint8_t { healthy, not_seen, fault };
 struct HealthVerdict {
   Health health = Health::not_seen;
   std::vector<std::string> faults;  // in words, empty unless fault
+  std::vector<std::string> notes;   // shown, but no fault (e.g. J1939's "no calibration" DTC)
 };
 // not_seen until a GatewayHealth arrived. A fault: the sensor not Ok, the bus passive, off or
-// down, or a calibration file that is corrupt or of another sensor.
+// down, or a calibration file that is corrupt or of another sensor. (The profiles' own rules
+// are CtlProfile::judge.)
 HealthVerdict judge(const GatewayView& v);
 
 }  // namespace cgw::ctl

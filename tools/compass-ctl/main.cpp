@@ -3,6 +3,8 @@
 #include <csignal>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <unistd.h>
@@ -10,7 +12,10 @@
 #include <CLI/CLI.hpp>
 
 #include "can/id_scheme.hpp"
+#include "can/j1939/j1939_id.hpp"
+#include "can/nmea2000/n2k_catalog.hpp"
 #include "tools/compass-ctl/ctl_commands.hpp"
+#include "tools/compass-ctl/ctl_profile.hpp"
 
 namespace {
 
@@ -52,21 +57,32 @@ int main(int argc, char** argv) {
   bool no_color = false;
   std::int32_t key = 0;
   app.add_option("--can", iface, "CAN interface the gateway is on")->capture_default_str();
-  app.add_option("--node-id", node_id,
-                 "the gateway's node id (0..15 with 11-bit IDs, 0..253 with --extended-ids)")
-      ->capture_default_str();
+  auto* node_opt = app.add_option(
+      "--node-id", node_id,
+      "native: the gateway's node id (0..15 with 11-bit IDs, 0..253 with --extended-ids; default "
+      "0). nmea2000/j1939: the gateway's source address (0..253); without it the gateway is "
+      "found by its NAME from the address claims (docs/compass-ctl.md \"Profiles\")");
   app.add_flag("--extended-ids", extended,
-               "the gateway uses 29-bit identifiers (its [can] extended_ids)");
+               "native: the gateway uses 29-bit identifiers (its [can] extended_ids)");
   app.add_option("--tool-address", tool_address,
-                 "our J1939 source address for commands with --extended-ids")
+                 "our source address for commands: native with --extended-ids, and nmea2000/j1939 "
+                 "(claimed first with a NAME of our own; moved if a lower NAME holds it)")
       ->check(CLI::Range(0, 253))
       ->capture_default_str();
   app.add_option("--profile", profile,
-                 "the gateway's network profile; only native is supported by this version")
+                 "the gateway's network profile (its [can] profile): native, nmea2000 (commands "
+                 "on proprietary PGN 61184) or j1939 (Proprietary A/B PGNs, DM1)")
       ->check(CLI::IsMember({"native", "nmea2000", "j1939"}))
       ->capture_default_str();
+  int manufacturer_code = can::n2k::kDefaultManufacturerCode;
+  app.add_option("--manufacturer-code", manufacturer_code,
+                 "nmea2000/j1939: the gateway's NAME manufacturer code (its nmea2000/j1939."
+                 "manufacturer_code; also the NMEA 2000 proprietary header)")
+      ->check(CLI::Range(0, 2046))
+      ->capture_default_str();
   app.add_option("--timeout", common.timeout_s,
-                 "seconds to wait for the gateway (its GatewayHealth comes once a second)")
+                 "seconds to wait for the gateway (its GatewayHealth comes once a second); on "
+                 "nmea2000/j1939 without --node-id the wait for its address claim counts in it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_flag("--json", json, "machine-readable output: one JSON object per line and event");
@@ -126,16 +142,26 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : ctl::kExitUsage;
   }
-  if (profile != "native") {
-    std::cerr << "compass-ctl: --profile " << profile << " is not supported yet (native only)\n";
+  const bool network = profile != "native";
+  const int max_node = network    ? can::j1939::kMaxNodeAddress
+                       : extended ? can::kMaxExtendedNodeId
+                                  : can::kMaxStandardNodeId;
+  if (node_id < 0 || node_id > max_node) {
+    std::cerr << "compass-ctl: --node-id " << node_id << " is out of range (0.." << max_node
+              << ")\n";
     return ctl::kExitUsage;
   }
-  const can::IdScheme ids = can::default_scheme(extended, static_cast<std::uint8_t>(node_id));
-  if (node_id < 0 || node_id > (extended ? can::kMaxExtendedNodeId : can::kMaxStandardNodeId)) {
-    std::cerr << "compass-ctl: --node-id " << node_id << " is out of range (0.."
-              << int{extended ? can::kMaxExtendedNodeId : can::kMaxStandardNodeId} << ")\n";
+  if (network && extended) {
+    std::cerr << "compass-ctl: --extended-ids is for the native profile (" << profile
+              << " always uses 29-bit identifiers)\n";
     return ctl::kExitUsage;
   }
+  const auto gw = static_cast<std::uint8_t>(node_id);
+  const auto mfr = static_cast<std::uint16_t>(manufacturer_code);
+  const std::unique_ptr<ctl::CtlProfile> ctl_profile =
+      profile == "nmea2000" ? ctl::make_nmea2000_profile(gw, mfr)
+      : profile == "j1939"  ? ctl::make_j1939_profile(gw, mfr)
+                            : ctl::make_native_profile(can::default_scheme(extended, gw));
   if (*key_opt) common.key = key;
   if (*calibrate) {
     if (commit) cal.commit = true;
@@ -153,7 +179,16 @@ int main(int argc, char** argv) {
   install_sigint();
   try {
     ctl::RetryPolicy policy;
-    ctl::GatewayLink link(iface, ids, static_cast<std::uint8_t>(tool_address), policy);
+    ctl::GatewayLink link(iface, *ctl_profile, static_cast<std::uint8_t>(tool_address), policy);
+    if (network) {
+      if (const int rc = ctl::find_gateway(
+              link, out, common, *node_opt ? std::optional(gw) : std::nullopt, !*status && !*watch);
+          rc != ctl::kExitOk) {
+        return rc;
+      }
+      out.where = "address " + std::to_string(link.profile().gateway()) + " on " + iface + " (" +
+                  profile + ")";
+    }
     if (*status) return ctl::run_status(link, out, common);
     if (*abort) return ctl::run_simple_command(link, out, can::Opcode::abort_calibration, 0);
     if (*revert) {

@@ -73,21 +73,36 @@ ordered_json result_json(const can::CalibrationResultMsg& r,
 }
 
 std::string render_status(const GatewayView& v, const HealthVerdict& verdict, double waited_s,
-                          const std::string& where) {
+                          const std::string& where, std::string_view awaited) {
   std::string s;
   if (verdict.health == Health::not_seen) {
     return "gateway " + where + ": not seen (waited " + can::fixed_decimal(waited_s, 1) +
-           " s for its GatewayHealth)\n";
+           " s for " + std::string(awaited) + ")\n";
   }
   s += "gateway " + where + ": " + (verdict.health == Health::healthy ? "healthy" : "FAULT") +
        " (seen after " + can::fixed_decimal(v.first_seen_s.value_or(0.0), 1) + " s)\n";
   for (const auto& f : verdict.faults)
     s += "  fault:            " + f + "\n";
-  const auto& h = *v.health;
-  s += "  sensor:           " + sensor_words(h.sensor_state) + "\n";
-  s += "  CAN bus:          " + bus_words(h.bus_state) + "\n";
-  s += "  uptime:           " + (h.uptime_s ? std::to_string(*h.uptime_s) + " s" : "n/a") + "\n";
-  s += "  calibration file: " + calibration_file_words(h.calibration_file) + "\n";
+  for (const auto& n : verdict.notes)
+    s += "  note:             " + n + "\n";
+  if (v.health) {
+    const auto& h = *v.health;
+    s += "  sensor:           " + sensor_words(h.sensor_state) + "\n";
+    s += "  CAN bus:          " + bus_words(h.bus_state) + "\n";
+    s += "  uptime:           " + (h.uptime_s ? std::to_string(*h.uptime_s) + " s" : "n/a") + "\n";
+    s += "  calibration file: " + calibration_file_words(h.calibration_file) + "\n";
+  }
+  if (v.heartbeat) {
+    s += "  CAN controller:   " + controller_state_words(v.heartbeat->controller1_state) +
+         " (Heartbeat)\n";
+  }
+  if (!v.heading_flags_known) {
+    s += "  heading:          " +
+         (v.heading && v.heading->heading_deg
+              ? opt_fixed(v.heading->heading_deg, 2, "°") + " " + name(v.heading->reference)
+              : std::string("none")) +
+         "\n";
+  }
   if (v.status) {
     s += "  calibration:      " + state_words(v.status->state);
     if (v.status->samples) s += ", " + std::to_string(*v.status->samples) + " samples";
@@ -119,6 +134,7 @@ ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, dou
                                                   : "not_seen";
   j["waited_s"] = waited_s;
   j["faults"] = verdict.faults;
+  j["notes"] = verdict.notes;
   if (v.health) {
     j["sensor_state"] = name(v.health->sensor_state);
     j["bus_state"] = name(v.health->bus_state);
@@ -129,6 +145,15 @@ ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, dou
     j["calibration_state"] = name(v.status->state);
     j["samples"] = opt_json(v.status->samples);
     j["reason"] = name(v.status->reason);
+  }
+  if (v.heartbeat) {
+    j["controller_state"] = std::string(can::n2k::lookup_name(v.heartbeat->controller1_state));
+  }
+  if (v.dm1) {
+    ordered_json dtcs = ordered_json::array();
+    for (const auto& d : v.dm1->active())
+      dtcs.push_back({{"spn", d.spn}, {"fmi", d.fmi}, {"occurrences", d.occurrence_count}});
+    j["dtcs"] = dtcs;
   }
   if (v.result) j["result"] = result_json(*v.result, std::nullopt);
   if (v.drops) j["drops"] = drops_json(*v.drops);
@@ -143,10 +168,14 @@ std::string render_watch(const GatewayView& v, double now_s, const std::string& 
   };
   if (v.heading) {
     const auto& h = *v.heading;
-    s += "  heading  " + opt_fixed(h.heading_deg, 2, "°") + " " + name(h.reference) +
-         (h.compensated ? ", compensated" : ", uncompensated") + "   pitch " +
-         opt_fixed(h.pitch_deg, 2, "°") + "   roll " + opt_fixed(h.roll_deg, 2, "°") +
-         "   sensor " + name(h.sensor_state) + "   [" + rate(MessageKind::compass_heading) + "]\n";
+    const std::string flags = v.heading_flags_known
+                                  ? std::string(h.compensated ? ", compensated" : ", uncompensated")
+                                  : "";
+    const std::string sensor =
+        v.heading_flags_known ? "   sensor " + name(h.sensor_state) : std::string();
+    s += "  heading  " + opt_fixed(h.heading_deg, 2, "°") + " " + name(h.reference) + flags +
+         "   pitch " + opt_fixed(h.pitch_deg, 2, "°") + "   roll " + opt_fixed(h.roll_deg, 2, "°") +
+         sensor + "   [" + rate(MessageKind::compass_heading) + "]\n";
   } else {
     s += "  heading  (none yet)\n";
   }
@@ -168,6 +197,16 @@ std::string render_watch(const GatewayView& v, double now_s, const std::string& 
   if (v.health) {
     s += "  health   sensor " + name(v.health->sensor_state) + ", bus " +
          name(v.health->bus_state) + "   [" + rate(MessageKind::gateway_health) + "]\n";
+  }
+  if (v.heartbeat) {
+    s += "  heartbeat controller " + controller_state_words(v.heartbeat->controller1_state) + "\n";
+  }
+  if (v.dm1) {
+    s += "  DM1      ";
+    if (v.dm1->active().empty()) s += "no active DTC";
+    for (std::size_t i = 0; i < v.dm1->active().size(); ++i)
+      s += (i ? "; " : "") + dtc_words(v.dm1->active()[i].spn, v.dm1->active()[i].fmi);
+    s += "\n";
   }
   if (v.drops) {
     s += "  drops    kernel rx " + std::to_string(v.drops->can_rx_dropped_kernel) +
@@ -192,8 +231,10 @@ ordered_json watch_json(const GatewayView& v, double now_s) {
     j["heading_deg"] = opt_json(v.heading->heading_deg);
     j["pitch_deg"] = opt_json(v.heading->pitch_deg);
     j["roll_deg"] = opt_json(v.heading->roll_deg);
-    j["compensated"] = v.heading->compensated;
-    j["sensor_state"] = name(v.heading->sensor_state);
+    if (v.heading_flags_known) {
+      j["compensated"] = v.heading->compensated;
+      j["sensor_state"] = name(v.heading->sensor_state);
+    }
   }
   if (v.field) {
     j["field_body_uT"] = {opt_json(v.field->x_body_uT), opt_json(v.field->y_body_uT),
@@ -204,13 +245,9 @@ ordered_json watch_json(const GatewayView& v, double now_s) {
                             opt_json(v.field_raw->z_sensor_uT)};
   }
   ordered_json rates;
-  for (std::size_t k = 0; k < can::kMessageKindCount; ++k) {
-    const auto kind = static_cast<MessageKind>(k);
-    if (kind == MessageKind::gateway_command || kind == MessageKind::gateway_command_ack) continue;
-    if (v.stats[k].count == 0) continue;
-    // The catalog's (and so the DBC's) message name: one spelling of it.
-    rates[std::string(can::message_spec(kind).name)] = v.stats[k].rate_hz(now_s);
-  }
+  // The profile's catalog (and so its DBC's) message names: one spelling of each.
+  for (const auto& [message, stats] : v.by_name)
+    rates[message] = stats.rate_hz(now_s);
   j["rates_hz"] = rates;
   if (v.drops) j["drops"] = drops_json(*v.drops);
   return j;

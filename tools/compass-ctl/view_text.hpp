@@ -14,8 +14,9 @@
 
 namespace cgw::ctl {
 
+// `awaited`: what was waited for when nothing came ("its GatewayHealth").
 std::string render_status(const GatewayView& v, const HealthVerdict& verdict, double waited_s,
-                          const std::string& where);
+                          const std::string& where, std::string_view awaited = "its GatewayHealth");
 nlohmann::ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict,
                                    double waited_s);
 
