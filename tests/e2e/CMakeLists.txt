@@ -42,3 +42,11 @@ foreach(scenario E2eCtlCalibrate E2eCtlStatus E2eCtlRetry)
   cgw_add_vcan_script_test(e2e_${scenario} IFACES 2
     COMMAND /usr/bin/python3 -u ${_e2e_ctl} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()
+
+# compass-ctl on the NMEA 2000 and J1939 profiles: the gateway found by its NAME, the tool's
+# address claimed, status, calibrate --commit and abort (short swings).
+set(_e2e_ctl_profiles ${CMAKE_CURRENT_SOURCE_DIR}/test_compass_ctl_profiles_e2e.py)
+foreach(scenario E2eCtlNmea2000 E2eCtlJ1939)
+  cgw_add_vcan_script_test(e2e_${scenario}
+    COMMAND /usr/bin/python3 -u ${_e2e_ctl_profiles} -v ${scenario} TIMEOUT 300 LABELS e2e)
+endforeach()
