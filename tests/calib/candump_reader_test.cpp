@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include "can/candump_format.hpp"
+#include "can/j1939/j1939_id.hpp"
+#include "can/j1939/native_payloads.hpp"
 #include "can/messages.hpp"
+#include "can/nmea2000/proprietary.hpp"
+#include "tools/compass-ctl/ctl_profile.hpp"
 
 namespace cgw::calib::cli {
 namespace {
@@ -52,6 +56,38 @@ TEST(CandumpReader, ExtendedIdsAndDetection) {
   EXPECT_TRUE(looks_like_candump_log(line.substr(0, line.size() - 1)));
   EXPECT_FALSE(looks_like_candump_log("t,mx,my,mz"));
   EXPECT_FALSE(looks_like_candump_log("(not a frame"));
+}
+
+// --profile nmea2000 / j1939: CompassFieldRaw on 65282 (with the gateway's manufacturer code)
+// and on Proprietary B 0xFF42, of the gateway's source address only.
+TEST(CandumpReader, TakesTheRawFieldOfTheNmea2000AndJ1939Profiles) {
+  std::string n2k_log;
+  const can::n2k::N2kRoute gw{35, 255, std::nullopt};
+  n2k_log += log_line(5.0, can::n2k::encode(can::CompassFieldRawMsg{1.5, -2.25, 40.0, 0}, gw));
+  n2k_log += log_line(5.1, can::n2k::encode(can::CompassFieldRawMsg{9.0, 9.0, 9.0, 0}, gw, 137));
+  n2k_log += log_line(5.1, can::n2k::encode(can::CompassFieldRawMsg{9.0, 9.0, 9.0, 0},
+                                            can::n2k::N2kRoute{36, 255, std::nullopt}));
+  n2k_log += log_line(5.2, can::n2k::encode(can::CompassFieldMsg{1.0, 2.0, 3.0, 0}, gw));
+  std::istringstream n2k_in(n2k_log);
+  const auto n2k = ctl::make_nmea2000_profile(35, 2046);
+  const auto a = read_candump_swing(n2k_in, *n2k);
+  ASSERT_EQ(a.data.samples.size(), 1u);
+  EXPECT_NEAR(a.data.samples[0].field_sensor.y(), -2.25, 1e-9);
+  EXPECT_EQ(a.other_frames, 3u);
+
+  const auto raw = [](std::uint8_t source, const can::CompassFieldRawMsg& m) {
+    return can::j1939::make_frame({6, can::j1939::kPgnCompassFieldRaw, source, 255},
+                                  can::j1939::native_payload(m));
+  };
+  std::string j_log = log_line(7.0, raw(128, {3.0, 4.0, 41.5, 1}));
+  j_log += log_line(7.1, raw(129, {9.0, 9.0, 9.0, 1}));
+  j_log += log_line(7.2, raw(128, {-3.0, 4.5, 41.0, 2}));
+  std::istringstream j_in(j_log);
+  const auto j = ctl::make_j1939_profile(128, 2046);
+  const auto b = read_candump_swing(j_in, *j);
+  ASSERT_EQ(b.data.samples.size(), 2u);
+  EXPECT_NEAR(b.data.samples[1].field_sensor.x(), -3.0, 1e-9);
+  EXPECT_NEAR(*b.data.samples[1].time_s, 0.2, 1e-6);
 }
 
 }  // namespace

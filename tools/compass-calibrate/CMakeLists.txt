@@ -12,6 +12,7 @@ add_library(cgw_compass_calibrate_core STATIC
 add_library(cgw::compass_calibrate_core ALIAS cgw_compass_calibrate_core)
 target_include_directories(cgw_compass_calibrate_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cgw_compass_calibrate_core PUBLIC cgw::calib cgw::can cgw::calibration_plot
+                                                 cgw::compass_ctl_core
                                                  nlohmann_json::nlohmann_json
                                                  PRIVATE cgw::warnings)
 

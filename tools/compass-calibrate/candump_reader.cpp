@@ -5,11 +5,18 @@
 
 #include "can/candump_format.hpp"
 #include "can/messages.hpp"
+#include "tools/compass-ctl/gateway_view.hpp"
 
 namespace cgw::calib::cli {
 
 CandumpSwing read_candump_swing(std::istream& in, const can::IdScheme& ids) {
+  const auto native = ctl::make_native_profile(ids);
+  return read_candump_swing(in, *native);
+}
+
+CandumpSwing read_candump_swing(std::istream& in, ctl::CtlProfile& profile) {
   CandumpSwing out;
+  ctl::GatewayView view;
   std::string line;
   while (std::getline(in, line)) {
     ++out.lines;
@@ -19,12 +26,11 @@ CandumpSwing read_candump_swing(std::istream& in, const can::IdScheme& ids) {
       ++out.unparsable;
       continue;
     }
-    const auto id = can::identify(p.record.frame.can_id, ids);
-    if (!id || id->kind != can::MessageKind::compass_field_raw || id->node_id != ids.node_id) {
+    if (profile.fold(p.record.frame, view, 0.0) != can::MessageKind::compass_field_raw) {
       ++out.other_frames;
       continue;
     }
-    const auto m = can::decode<can::CompassFieldRawMsg>(p.record.frame, ids);
+    const auto& m = view.field_raw;
     if (!m || !m->x_sensor_uT || !m->y_sensor_uT || !m->z_sensor_uT) {
       ++out.data.skipped_rows;
       continue;

@@ -18,6 +18,8 @@
 #include "calib/estimate.hpp"
 #include "calib/units.hpp"
 #include "can/id_scheme.hpp"
+#include "can/j1939/j1939_id.hpp"
+#include "can/nmea2000/n2k_catalog.hpp"
 #include "tools/calibration-plot/svg_plot.hpp"
 #include "tools/compass-calibrate/candump_reader.hpp"
 #include "tools/compass-calibrate/csv_reader.hpp"
@@ -113,10 +115,21 @@ int main(int argc, char** argv) {
   app.add_flag("--candump", candump,
                "the input is a candump -L log: its CompassFieldRaw frames are the samples "
                "(detected by itself when the first line is a candump -L frame)");
-  app.add_option("--node-id", node_id, "candump log: the gateway's node id")
-      ->check(CLI::Range(0, int{cgw::can::kMaxExtendedNodeId}))
-      ->capture_default_str();
+  auto* node_opt = app.add_option("--node-id", node_id, "candump log: the gateway's node id")
+                       ->check(CLI::Range(0, int{cgw::can::kMaxExtendedNodeId}))
+                       ->capture_default_str();
   app.add_flag("--extended-ids", extended_ids, "candump log: the gateway used 29-bit IDs");
+  std::string profile = "native";
+  app.add_option("--profile", profile,
+                 "candump log: the gateway's network profile; with nmea2000 or j1939 --node-id "
+                 "is its source address (default 35 and 128, the profiles' preferred addresses)")
+      ->check(CLI::IsMember({"native", "nmea2000", "j1939"}))
+      ->capture_default_str();
+  int manufacturer_code = cgw::can::n2k::kDefaultManufacturerCode;
+  app.add_option("--manufacturer-code", manufacturer_code,
+                 "candump log, nmea2000: the manufacturer code of the proprietary PGNs")
+      ->check(CLI::Range(0, 2046))
+      ->capture_default_str();
   app.add_flag("-v,--verbose", verbose, "human-readable summary and every skipped row on stderr");
   try {
     app.parse(argc, argv);
@@ -130,7 +143,10 @@ int main(int argc, char** argv) {
   }
   opts.method = *method_from_string(method_name);
 
-  if (!extended_ids && node_id > cgw::can::kMaxStandardNodeId) {
+  if (profile != "native" && !*node_opt)
+    node_id = profile == "nmea2000" ? cgw::can::n2k::kDefaultGatewayAddress
+                                    : cgw::can::j1939::kDefaultGatewayAddress;
+  if (profile == "native" && !extended_ids && node_id > cgw::can::kMaxStandardNodeId) {
     std::cerr << "compass-calibrate: --node-id " << node_id << " needs --extended-ids\n";
     return kExitBadInput;
   }
@@ -151,8 +167,14 @@ int main(int argc, char** argv) {
   }
   cli::CsvResult csv;
   if (candump) {
-    const auto ids = cgw::can::default_scheme(extended_ids, static_cast<std::uint8_t>(node_id));
-    cli::CandumpSwing swing = cli::read_candump_swing(*in, ids);
+    const auto address = static_cast<std::uint8_t>(node_id);
+    const auto mfr = static_cast<std::uint16_t>(manufacturer_code);
+    const auto adapter =
+        profile == "nmea2000" ? cgw::ctl::make_nmea2000_profile(address, mfr)
+        : profile == "j1939"
+            ? cgw::ctl::make_j1939_profile(address, mfr)
+            : cgw::ctl::make_native_profile(cgw::can::default_scheme(extended_ids, address));
+    cli::CandumpSwing swing = cli::read_candump_swing(*in, *adapter);
     if (verbose) {
       std::cerr << "compass-calibrate: candump log: " << swing.data.samples.size()
                 << " CompassFieldRaw samples of node " << node_id << ", " << swing.data.skipped_rows
@@ -161,8 +183,11 @@ int main(int argc, char** argv) {
     }
     if (swing.data.samples.empty()) {
       std::cerr << "compass-calibrate: " << input << ": no CompassFieldRaw frames of node "
-                << node_id << (extended_ids ? " (29-bit IDs)" : " (11-bit IDs)") << " in "
-                << swing.lines << " lines\n";
+                << node_id
+                << (profile != "native" ? " (" + profile + ")"
+                    : extended_ids      ? std::string(" (29-bit IDs)")
+                                        : std::string(" (11-bit IDs)"))
+                << " in " << swing.lines << " lines\n";
       return kExitBadInput;
     }
     csv.ok = true;
