@@ -31,6 +31,8 @@ constexpr std::string_view wire_name(Opcode v) noexcept {
       return "RequestStatus";
     case Opcode::set_declination:
       return "SetDeclination";
+    case Opcode::adopt_monitor_estimate:
+      return "AdoptMonitorEstimate";
   }
   return {};
 }

@@ -18,6 +18,9 @@ enum class Opcode : std::uint8_t {
   revert_calibration = 5,  // Argument: access key when one is configured, else 0
   request_status = 6,      // Argument: unused; answers with CalibrationStatus + CalibrationResult
   set_declination = 7,     // Argument: declination in 0.01 deg, east positive, |d| <= 180 deg
+  // Argument: access key when one is configured, else 0. Commits the mount monitor's estimate
+  // (docs/calibration.md "Integrity while driving") like a calibration: persisted, revertible.
+  adopt_monitor_estimate = 8,
 };
 
 // GatewayCommandAck.Result

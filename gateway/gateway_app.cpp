@@ -172,6 +172,9 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
 
   void run_integrity(const serial::CompassSample& s) {
     const IntegrityChanges changes = integrity_.on_sample(s);
+    if ((changes.block_completed || changes.mount_state) && session_) {
+      run_session(MonitorEstimateChanged{monitor_candidate(integrity_.report())});
+    }
     if (!changes.any() || !integrity_.reference()) return;
     for (const LogLine& l :
          integrity_log_lines(changes, integrity_.report(), *integrity_.reference())) {

@@ -1,6 +1,9 @@
 #include "gateway/calibration/calibration_record.hpp"
 
+#include <algorithm>
 #include <utility>
+
+#include "calib/misalignment.hpp"
 
 namespace cgw::gateway {
 
@@ -21,7 +24,8 @@ bool operator==(const CalibrationRecord& a, const CalibrationRecord& b) noexcept
          a.misalignment == b.misalignment && a.sigma_alpha_rad == b.sigma_alpha_rad &&
          a.sigma_beta_rad == b.sigma_beta_rad && a.quality == b.quality && a.reasons == b.reasons &&
          a.samples == b.samples && a.coverage_deg == b.coverage_deg &&
-         same_in_plane_iron(a.in_plane_iron, b.in_plane_iron) && a.swing == b.swing;
+         same_in_plane_iron(a.in_plane_iron, b.in_plane_iron) && a.swing == b.swing &&
+         a.source == b.source;
 }
 
 CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIdentity identity) {
@@ -41,6 +45,40 @@ CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIden
                             .radius_uT = result.radius,
                             .plane_offset_uT = result.plane_offset,
                             .noise_sigma_uT = result.noise_sigma};
+  }
+  return r;
+}
+
+std::string_view to_string(CalibrationSource s) noexcept {
+  return s == CalibrationSource::mount_monitor ? "mount_monitor" : "swing";
+}
+
+std::optional<CalibrationSource> calibration_source_from_string(std::string_view s) noexcept {
+  if (s == "swing") return CalibrationSource::swing;
+  if (s == "mount_monitor") return CalibrationSource::mount_monitor;
+  return std::nullopt;
+}
+
+CalibrationRecord record_from_monitor(const CalibrationRecord& active,
+                                      const MonitorCandidate& estimate) {
+  CalibrationRecord r;
+  r.identity = active.identity;
+  r.method = calib::Method::plane;  // the monitor's estimator is the plane fit
+  r.source = CalibrationSource::mount_monitor;
+  r.misalignment = estimate.misalignment;
+  r.sigma_alpha_rad = estimate.sigma_alpha_rad;
+  r.sigma_beta_rad = estimate.sigma_beta_rad;
+  r.quality = calib::Quality::good;
+  r.samples = static_cast<std::size_t>(estimate.samples);
+  r.coverage_deg = std::min(360.0, std::max(0.0, estimate.turning_deg));
+  r.in_plane_iron = active.in_plane_iron;
+  r.swing = active.swing;
+  if (r.swing) {
+    const Eigen::Vector3d n_old = calib::body_z_in_sensor(active.misalignment);
+    const Eigen::Vector3d n_new = calib::body_z_in_sensor(estimate.misalignment);
+    Eigen::Vector3d& c = r.swing->circle_centre_sensor_uT;
+    const double along = n_old.dot(c);
+    c += along * (n_new - n_old);
   }
   return r;
 }

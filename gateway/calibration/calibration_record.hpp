@@ -10,8 +10,10 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -49,6 +51,23 @@ struct SwingGeometry {
   }
 };
 
+// Where a record's misalignment came from: a rotation calibration (a swing), or the mount
+// monitor's estimate from ordinary driving, adopted with AdoptMonitorEstimate.
+enum class CalibrationSource : std::uint8_t { swing, mount_monitor };
+std::string_view to_string(CalibrationSource s) noexcept;  // "swing" / "mount_monitor"
+std::optional<CalibrationSource> calibration_source_from_string(std::string_view s) noexcept;
+
+// The mount monitor's estimate as the session may adopt it (calib/mount_monitor.hpp).
+struct MonitorCandidate {
+  calib::Misalignment misalignment;  // radians
+  double sigma_alpha_rad = 0.0;
+  double sigma_beta_rad = 0.0;
+  std::uint64_t samples = 0;  // accepted samples behind it
+  double turning_deg = 0.0;   // accepted turning in the monitor's window
+
+  friend bool operator==(const MonitorCandidate&, const MonitorCandidate&) = default;
+};
+
 struct CalibrationRecord {
   SensorIdentity identity;
   // When it was committed (UTC, whole seconds); set by the store on write, read back on load.
@@ -69,6 +88,8 @@ struct CalibrationRecord {
   // Absent in files written before the integrity monitors (they then have nothing to compare
   // with until the next calibration).
   std::optional<SwingGeometry> swing;
+
+  CalibrationSource source = CalibrationSource::swing;  // absent in older files: a swing
 };
 
 // Member-wise equality (calib::InPlaneIron has no operator==).
@@ -78,6 +99,14 @@ bool operator==(const CalibrationRecord& a, const CalibrationRecord& b) noexcept
 
 // The record a commit of `result` writes (committed_at unset: the store stamps it).
 CalibrationRecord make_record(const calib::CalibrationResult& result, SensorIdentity identity);
+
+// The record AdoptMonitorEstimate commits: the monitor's angles and sigma on the compass of
+// `active`; the in-plane iron and the swing's field geometry are kept from `active` (the monitor
+// fits neither), the swing circle's centre moved with the new body z (its component along body
+// z is the vertical field plus hard iron, which stays along body z). Quality good; coverage the
+// window's turning, at most 360.
+CalibrationRecord record_from_monitor(const CalibrationRecord& active,
+                                      const MonitorCandidate& estimate);
 
 // What the integrity monitors compare with (calib/calibration_reference.hpp); nullopt when the
 // record holds no usable swing geometry.

@@ -89,7 +89,8 @@ bool operator==(const SessionState& a, const SessionState& b) noexcept {
          a.previous_available == b.previous_available && a.store_operation == b.store_operation &&
          a.sensor_state == b.sensor_state && a.sensor_output == b.sensor_output &&
          a.sensor_mode_switched == b.sensor_mode_switched &&
-         a.declination_deg == b.declination_deg && a.next_status_due == b.next_status_due;
+         a.declination_deg == b.declination_deg && a.next_status_due == b.next_status_due &&
+         a.monitor == b.monitor;
 }
 
 std::optional<FieldSample> field_sample_of(const serial::CompassSample& sample) noexcept {
@@ -233,6 +234,17 @@ CommandResult CalibrationSession::decide(const Command& c, SessionClock::time_po
       out.emplace_back(RestorePrevious{});
       return CommandResult::ok;
     }
+    case Opcode::adopt_monitor_estimate: {
+      if (!authorized) return CommandResult::not_authorized;
+      const bool resting = s_.state == CalibrationState::idle ||
+                           s_.state == CalibrationState::failed ||
+                           s_.state == CalibrationState::committed;
+      if (busy || !resting || !s_.active || !s_.monitor) return CommandResult::rejected_in_state;
+      s_.store_operation = StoreOperation::adopting;
+      s_.writing = record_from_monitor(*s_.active, *s_.monitor);
+      out.emplace_back(WriteCalibration{*s_.writing});
+      return CommandResult::ok;
+    }
     case Opcode::request_status:
       out.emplace_back(status());
       out.emplace_back(result_report());
@@ -329,16 +341,21 @@ void CalibrationSession::on(const ComputeDone& d, SessionClock::time_point now,
 
 void CalibrationSession::on(const CommitDone& d, SessionClock::time_point now,
                             SessionActions& out) {
-  if (s_.store_operation != StoreOperation::committing || !s_.writing) return;
+  const StoreOperation op = s_.store_operation;
+  if ((op != StoreOperation::committing && op != StoreOperation::adopting) || !s_.writing) return;
   s_.store_operation = StoreOperation::none;
   s_.previous_available = d.previous_available;
   CalibrationRecord record = std::move(*s_.writing);
   s_.writing.reset();
   if (!d.ok) {
-    // Still Ready: the result can be committed again once the storage problem is fixed.
-    enter(CalibrationState::ready, can::Reason::storage_failed, now, out);
+    // A swing's result stays Ready: it can be committed again once the storage problem is
+    // fixed. An adoption leaves what is applied as it was (the monitor still has its estimate).
+    enter(op == StoreOperation::committing ? CalibrationState::ready : s_.state,
+          can::Reason::storage_failed, now, out);
     return;
   }
+  // The monitor's estimate was made against the calibration now replaced: it starts again.
+  s_.monitor.reset();
   s_.active = record;
   s_.result.reset();
   out.emplace_back(ApplyCalibration{std::move(record)});
@@ -357,6 +374,7 @@ void CalibrationSession::on(const RevertDone& d, SessionClock::time_point now,
   }
   s_.active = *d.restored;
   s_.result.reset();
+  s_.monitor.reset();  // as on a commit: the monitor starts again against the restored one
   out.emplace_back(ApplyCalibration{*d.restored});
   enter(CalibrationState::committed, can::Reason::none, now, out);
   out.emplace_back(result_report());
@@ -382,6 +400,11 @@ void CalibrationSession::on(const Tick&, SessionClock::time_point now, SessionAc
   out.emplace_back(status());
   s_.next_status_due += status_period();
   if (s_.next_status_due <= now) s_.next_status_due = now + status_period();
+}
+
+void CalibrationSession::on(const MonitorEstimateChanged& e, SessionClock::time_point,
+                            SessionActions&) {
+  s_.monitor = e.estimate;
 }
 
 SessionClock::duration CalibrationSession::status_period() const noexcept {

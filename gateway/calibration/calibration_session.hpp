@@ -9,10 +9,13 @@
 //   Collecting --timeout--> Failed(timeout);  --sensor disconnected--> Failed(sensor_lost)
 //   Ready --Commit--> (write) --CommitDone ok--> Committed (applied at once)
 //   Idle/Failed/Committed --Revert--> (restore) --RevertDone ok--> Committed (previous applied)
+//   Idle/Failed/Committed --AdoptMonitorEstimate (a calibration applied, the monitor has an
+//     estimate)--> (write) --CommitDone ok--> Committed (the monitor's angles applied)
 //   any --Abort--> Idle, nothing else changed (refused only while a write/restore runs)
 //
 // Every command is answered by exactly one SendAck. Checks, in this order: known opcode;
-// access key (Commit, Revert, when configured) -> NotAuthorized; argument -> BadArgument; state
+// access key (Commit, Revert, AdoptMonitorEstimate, when configured) -> NotAuthorized; argument ->
+// BadArgument; state
 // -> RejectedInState. A command that is not answered Ok changes nothing (state() compares equal
 // before and after); the only extra output of a refusal is a one-off CalibrationStatus when the
 // refusal has a Reason (a StartCalibration on an attitude-only or disconnected sensor).
@@ -63,7 +66,7 @@ struct SessionStart {
 };
 
 // A durable operation in flight; while one runs, only RequestStatus and SetDeclination are taken.
-enum class StoreOperation : std::uint8_t { none, committing, reverting };
+enum class StoreOperation : std::uint8_t { none, committing, reverting, adopting };
 
 // Everything the session knows. Public so that tests can compare it before and after an event.
 struct SessionState {
@@ -87,6 +90,7 @@ struct SessionState {
 
   double declination_deg = 0.0;
   SessionClock::time_point next_status_due{};
+  std::optional<MonitorCandidate> monitor;  // what AdoptMonitorEstimate would commit
 };
 
 // Full member-wise comparison (calib's types have no operator==).
@@ -119,6 +123,7 @@ class CalibrationSession {
   void on(const SensorStateChanged& e, SessionClock::time_point now, SessionActions& out);
   void on(const SensorOutputChanged& e, SessionClock::time_point now, SessionActions& out);
   void on(const Tick& t, SessionClock::time_point now, SessionActions& out);
+  void on(const MonitorEstimateChanged& e, SessionClock::time_point now, SessionActions& out);
 
   // The answer to a command; Ok commands perform their transition.
   can::CommandResult decide(const Command& c, SessionClock::time_point now, SessionActions& out);

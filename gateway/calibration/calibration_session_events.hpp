@@ -77,8 +77,16 @@ struct SensorOutputChanged {
 // Time passes (a timer): timeouts and the CalibrationStatus schedule.
 struct Tick {};
 
-using SessionEvent = std::variant<Command, MalformedCommand, FieldSample, ComputeDone, CommitDone,
-                                  RevertDone, SensorStateChanged, SensorOutputChanged, Tick>;
+// The mount monitor's current estimate (gateway/pipeline/integrity_monitor.hpp), sent by the
+// wiring whenever it changes; empty while the monitor has none (not enough turning yet, or no
+// reference). What AdoptMonitorEstimate would commit.
+struct MonitorEstimateChanged {
+  std::optional<MonitorCandidate> estimate;
+};
+
+using SessionEvent =
+    std::variant<Command, MalformedCommand, FieldSample, ComputeDone, CommitDone, RevertDone,
+                 SensorStateChanged, SensorOutputChanged, Tick, MonitorEstimateChanged>;
 
 // The session's view of a compass sample: a FieldSample when it carries the field.
 std::optional<FieldSample> field_sample_of(const serial::CompassSample& sample) noexcept;

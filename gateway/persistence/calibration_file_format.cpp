@@ -275,6 +275,16 @@ LoadResult decode_payload(const json& payload, const SensorIdentity& expected) {
   if (const json* iron = r.find("in_plane_iron"); iron != nullptr && !iron->is_null()) {
     rec.in_plane_iron = iron_from_json(*iron, r);
   }
+  // Optional: older files have no "source" (they were all swings).
+  if (const auto src = payload.find("source"); src != payload.end()) {
+    const auto parsed =
+        src->is_string() ? calibration_source_from_string(src->get<std::string>()) : std::nullopt;
+    if (parsed) {
+      rec.source = *parsed;
+    } else {
+      r.fail("source", "is not swing or mount_monitor");
+    }
+  }
   // Optional: files written before the integrity monitors have no "swing" (still version 1:
   // a reader that does not know the key ignores it, one that does reads its absence as unknown).
   if (const auto swing = payload.find("swing"); swing != payload.end() && !swing->is_null()) {
@@ -376,6 +386,7 @@ std::string encode_calibration(const CalibrationRecord& rec) {
       {"coverage_deg", rec.coverage_deg},
       {"in_plane_iron", rec.in_plane_iron ? iron_to_json(*rec.in_plane_iron) : json(nullptr)},
       {"swing", rec.swing ? swing_to_json(*rec.swing) : json(nullptr)},
+      {"source", std::string(to_string(rec.source))},
       {"written_by", std::string("compass-gateway ") + CGW_VERSION},
   };
   nlohmann::ordered_json doc;

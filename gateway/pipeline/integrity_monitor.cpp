@@ -63,4 +63,16 @@ IntegrityChanges IntegrityMonitor::on_sample(const serial::CompassSample& s) noe
   return changes;
 }
 
+std::optional<MonitorCandidate> monitor_candidate(const IntegrityReport& report) noexcept {
+  const calib::MountMonitorStatus& m = report.mount;
+  if (!report.reference_known || m.state == calib::MountState::unknown || !m.magnetic) {
+    return std::nullopt;
+  }
+  return MonitorCandidate{.misalignment = m.magnetic->misalignment,
+                          .sigma_alpha_rad = m.magnetic->sigma_alpha_rad,
+                          .sigma_beta_rad = m.magnetic->sigma_beta_rad,
+                          .samples = m.counters.accepted,
+                          .turning_deg = m.window_turning_deg};
+}
+
 }  // namespace cgw::gateway

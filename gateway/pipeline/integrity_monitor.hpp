@@ -14,6 +14,7 @@
 #include "calib/calibration_reference.hpp"
 #include "calib/field_disturbance.hpp"
 #include "calib/mount_monitor.hpp"
+#include "gateway/calibration/calibration_record.hpp"
 #include "gateway/serial/compass_sample.hpp"
 
 namespace cgw::gateway {
@@ -57,5 +58,9 @@ class IntegrityMonitor {
   std::optional<calib::FieldDisturbanceDetector> disturbance_;
   IntegrityReport report_;
 };
+
+// What AdoptMonitorEstimate would commit: the monitor's magnetic estimate once it has a verdict
+// (Consistent or ShiftSuspected); nullopt while Unknown or without a reference.
+std::optional<MonitorCandidate> monitor_candidate(const IntegrityReport& report) noexcept;
 
 }  // namespace cgw::gateway

@@ -85,6 +85,12 @@ TEST(CalibrationFileFormat, GoldenFileWithTheSwingGeometryDecodesIt) {
   EXPECT_EQ(ref->plane_offset, 42.25);
   EXPECT_EQ(ref->noise_sigma, 0.0625);
   EXPECT_EQ(ref->circle_centre_sensor, g.circle_centre_sensor_uT);
+  EXPECT_EQ(r.record->source, CalibrationSource::swing) << "no \"source\": a swing";
+
+  const LoadResult adopted = decode_calibration(
+      read_file(golden("calibration_valid_from_monitor.json")), golden_identity());
+  ASSERT_EQ(adopted.problem, LoadProblem::none) << adopted.detail;
+  EXPECT_EQ(adopted.record->source, CalibrationSource::mount_monitor);
 }
 
 struct Damaged {
@@ -143,6 +149,7 @@ CalibrationRecord rich_record() {
                           .radius_uT = 20.0 / 3.0 * 3.0 + 0.1,
                           .plane_offset_uT = -41.7,
                           .noise_sigma_uT = 0.07};
+  r.source = CalibrationSource::mount_monitor;
   return r;
 }
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "calib/calibration_reference.hpp"
+#include "calib/misalignment.hpp"
 
 namespace cgw::gateway {
 namespace {
@@ -67,6 +68,47 @@ TEST(CalibrationRecord, TheSwingGeometryTakesPartInEquality) {
   EXPECT_FALSE(a == b);
   b.swing.reset();
   EXPECT_FALSE(a == b);
+}
+
+TEST(CalibrationRecord, TheMonitorsRecordKeepsTheIronAndMovesTheCircleCentreWithBodyZ) {
+  CalibrationRecord active = make_record(swing_result(), {"hmr3300", "sensor-1"});
+  active.in_plane_iron = calib::InPlaneIron{};
+  active.in_plane_iron->semi_major = 21.0;
+  const MonitorCandidate m{.misalignment = {0.045, 0.012},
+                           .sigma_alpha_rad = 0.002,
+                           .sigma_beta_rad = 0.0015,
+                           .samples = 4000,
+                           .turning_deg = 4320.0};
+  const CalibrationRecord r = record_from_monitor(active, m);
+  EXPECT_EQ(r.source, CalibrationSource::mount_monitor);
+  EXPECT_EQ(r.misalignment, m.misalignment);
+  EXPECT_EQ(r.sigma_beta_rad, 0.0015);
+  EXPECT_EQ(r.quality, calib::Quality::good);
+  EXPECT_TRUE(r.reasons.empty());
+  EXPECT_EQ(r.samples, 4000u);
+  EXPECT_EQ(r.coverage_deg, 360.0);
+  EXPECT_EQ(r.identity, active.identity);
+  ASSERT_TRUE(r.in_plane_iron);
+  EXPECT_EQ(r.in_plane_iron->semi_major, 21.0);
+  ASSERT_TRUE(r.swing);
+  EXPECT_EQ(r.swing->radius_uT, active.swing->radius_uT);
+  EXPECT_EQ(r.swing->plane_offset_uT, active.swing->plane_offset_uT);
+  // The centre's component along body z moves with body z; its in-plane part stays.
+  const Eigen::Vector3d n_old = calib::body_z_in_sensor(active.misalignment);
+  const Eigen::Vector3d n_new = calib::body_z_in_sensor(m.misalignment);
+  const Eigen::Vector3d& c_old = active.swing->circle_centre_sensor_uT;
+  const Eigen::Vector3d& c_new = r.swing->circle_centre_sensor_uT;
+  const Eigen::Vector3d in_plane_old = c_old - n_old.dot(c_old) * n_old;
+  const Eigen::Vector3d in_plane_new = c_new - n_old.dot(c_old) * n_new;
+  EXPECT_LT((in_plane_new - in_plane_old).norm(), 1e-12);
+  EXPECT_GT((c_new - c_old).norm(), 1.0) << "a 2.6 degree move of 43.7 uT along body z";
+}
+
+TEST(CalibrationRecord, SourceNamesRoundTrip) {
+  for (auto s : {CalibrationSource::swing, CalibrationSource::mount_monitor}) {
+    EXPECT_EQ(calibration_source_from_string(to_string(s)), s);
+  }
+  EXPECT_FALSE(calibration_source_from_string("guess"));
 }
 
 }  // namespace

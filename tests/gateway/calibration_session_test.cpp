@@ -245,19 +245,20 @@ constexpr auto RIS = CommandResult::rejected_in_state;
 
 struct Row {
   Where where;
-  // Start, Finish, Abort, Commit, Revert, RequestStatus, SetDeclination (valid arguments)
-  std::array<CommandResult, 7> expected;
+  // Start, Finish, Abort, Commit, Revert, RequestStatus, SetDeclination, AdoptMonitorEstimate
+  // (valid arguments; no monitor estimate in any of these states)
+  std::array<CommandResult, 8> expected;
 };
 
 class EveryOpcodeInEveryState : public ::testing::TestWithParam<Row> {};
 
 TEST_P(EveryOpcodeInEveryState, GivesTheRightResultAndRefusalsChangeNothing) {
   const Row& row = GetParam();
-  const std::array<Opcode, 7> opcodes{Opcode::start_calibration,  Opcode::finish_calibration,
+  const std::array<Opcode, 8> opcodes{Opcode::start_calibration,  Opcode::finish_calibration,
                                       Opcode::abort_calibration,  Opcode::commit_calibration,
                                       Opcode::revert_calibration, Opcode::request_status,
-                                      Opcode::set_declination};
-  const std::array<std::int32_t, 7> arguments{0, 0, 0, kKey, kKey, 0, 250};
+                                      Opcode::set_declination,    Opcode::adopt_monitor_estimate};
+  const std::array<std::int32_t, 8> arguments{0, 0, 0, kKey, kKey, 0, 250, kKey};
   for (std::size_t i = 0; i < opcodes.size(); ++i) {
     Harness h = reach(row.where);
     ASSERT_EQ(h.state(), wire_state(row.where)) << where_name(row.where);
@@ -275,7 +276,7 @@ TEST_P(EveryOpcodeInEveryState, GivesTheRightResultAndRefusalsChangeNothing) {
     }
   }
   // Unknown opcodes, and the wrong key, are refused in every state, changing nothing.
-  for (int raw_int : {0, 8, 100, 254, 255}) {
+  for (int raw_int : {0, 9, 100, 254, 255}) {
     const auto raw = static_cast<std::uint8_t>(raw_int);
     Harness h = reach(row.where);
     const SessionState before = h.session.state();
@@ -284,7 +285,8 @@ TEST_P(EveryOpcodeInEveryState, GivesTheRightResultAndRefusalsChangeNothing) {
     EXPECT_EQ(all<SendAck>(out).front().opcode_raw, raw);
     EXPECT_TRUE(h.session.state() == before);
   }
-  for (Opcode op : {Opcode::commit_calibration, Opcode::revert_calibration}) {
+  for (Opcode op :
+       {Opcode::commit_calibration, Opcode::revert_calibration, Opcode::adopt_monitor_estimate}) {
     Harness h = reach(row.where);
     const SessionState before = h.session.state();
     EXPECT_EQ(ack(h.command(op, kKey + 1)), CommandResult::not_authorized);
@@ -306,15 +308,15 @@ TEST_P(EveryOpcodeInEveryState, GivesTheRightResultAndRefusalsChangeNothing) {
 
 INSTANTIATE_TEST_SUITE_P(States, EveryOpcodeInEveryState,
                          ::testing::Values(
-                             //                         Start Finish Abort Commit Revert Status Decl
-                             Row{Where::idle, {OK, RIS, RIS, RIS, OK, OK, OK}},
-                             Row{Where::collecting, {RIS, OK, OK, RIS, RIS, OK, OK}},
-                             Row{Where::computing, {RIS, RIS, OK, RIS, RIS, OK, OK}},
-                             Row{Where::ready, {RIS, RIS, OK, OK, RIS, OK, OK}},
-                             Row{Where::failed, {OK, RIS, OK, RIS, OK, OK, OK}},
-                             Row{Where::committed, {OK, RIS, RIS, RIS, OK, OK, OK}},
-                             Row{Where::committing, {RIS, RIS, RIS, RIS, RIS, OK, OK}},
-                             Row{Where::reverting, {RIS, RIS, RIS, RIS, RIS, OK, OK}}),
+                             //                Start Finish Abort Commit Revert Status Decl Adopt
+                             Row{Where::idle, {OK, RIS, RIS, RIS, OK, OK, OK, RIS}},
+                             Row{Where::collecting, {RIS, OK, OK, RIS, RIS, OK, OK, RIS}},
+                             Row{Where::computing, {RIS, RIS, OK, RIS, RIS, OK, OK, RIS}},
+                             Row{Where::ready, {RIS, RIS, OK, OK, RIS, OK, OK, RIS}},
+                             Row{Where::failed, {OK, RIS, OK, RIS, OK, OK, OK, RIS}},
+                             Row{Where::committed, {OK, RIS, RIS, RIS, OK, OK, OK, RIS}},
+                             Row{Where::committing, {RIS, RIS, RIS, RIS, RIS, OK, OK, RIS}},
+                             Row{Where::reverting, {RIS, RIS, RIS, RIS, RIS, OK, OK, RIS}}),
                          [](const ::testing::TestParamInfo<Row>& p) {
                            return std::string(where_name(p.param.where));
                          });
@@ -712,6 +714,130 @@ TEST(CalibrationSession, ACommitMakesTheOldCalibrationRevertible) {
   h.handle(CommitDone{true, true});
   EXPECT_TRUE(h.session.state().previous_available);
   EXPECT_EQ(ack(h.command(Opcode::revert_calibration)), OK);
+}
+
+// ---- adopting the mount monitor's estimate ------------------------------------------------
+
+CalibrationRecord swing_record(double alpha_deg, double beta_deg) {
+  CalibrationRecord r = record(alpha_deg, beta_deg);
+  calib::InPlaneIron iron;
+  iron.hard_iron_body_xy = {1.5, -0.5};
+  r.in_plane_iron = iron;
+  r.swing = SwingGeometry{.circle_centre_sensor_uT = {0.8, -0.4, 44.0},
+                          .radius_uT = 20.0,
+                          .plane_offset_uT = 44.0,
+                          .noise_sigma_uT = 0.1};
+  return r;
+}
+
+MonitorCandidate candidate(double alpha_deg, double beta_deg) {
+  return MonitorCandidate{.misalignment = {deg_to_rad(alpha_deg), deg_to_rad(beta_deg)},
+                          .sigma_alpha_rad = deg_to_rad(0.12),
+                          .sigma_beta_rad = deg_to_rad(0.1),
+                          .samples = 5000,
+                          .turning_deg = 4320.0};
+}
+
+TEST(CalibrationSession, AdoptMonitorEstimateCommitsTheMonitorsAnglesAndIsRevertible) {
+  SessionSettings settings = test_settings();
+  settings.access_key = kKey;
+  SessionStart start;
+  start.active = swing_record(1.0, -0.5);
+  Harness h(settings, start);
+  EXPECT_TRUE(h.handle(MonitorEstimateChanged{candidate(2.6, 0.7)}).empty());
+
+  SessionActions out = h.command(Opcode::adopt_monitor_estimate, kKey);
+  ASSERT_EQ(ack(out), OK);
+  const auto write = only<WriteCalibration>(out);
+  ASSERT_TRUE(write);
+  EXPECT_TRUE(all<ApplyCalibration>(out).empty()) << "applied before the durable write";
+  const CalibrationRecord& r = write->record;
+  EXPECT_EQ(r.source, CalibrationSource::mount_monitor);
+  EXPECT_EQ(r.misalignment, candidate(2.6, 0.7).misalignment);
+  EXPECT_EQ(r.sigma_alpha_rad, deg_to_rad(0.12));
+  EXPECT_EQ(r.identity, start.active->identity);
+  ASSERT_TRUE(r.in_plane_iron);
+  EXPECT_EQ(r.in_plane_iron->hard_iron_body_xy, Eigen::Vector2d(1.5, -0.5));
+  EXPECT_EQ(r.coverage_deg, 360.0);
+  // While the write runs, a second adoption is refused.
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS);
+
+  out = h.handle(CommitDone{true, true});
+  const auto apply = only<ApplyCalibration>(out);
+  ASSERT_TRUE(apply);
+  EXPECT_EQ(apply->record, r);
+  EXPECT_EQ(h.state(), CalibrationState::committed);
+  EXPECT_EQ(*h.session.state().active, r);
+  const auto rep = only<PublishResult>(out);
+  ASSERT_TRUE(rep && rep->report);
+  EXPECT_NEAR(rep->report->alpha_deg, 2.6, 1e-12);
+  EXPECT_TRUE(rep->report->active);
+  // The estimate was made against the calibration now replaced: nothing left to adopt.
+  EXPECT_FALSE(h.session.state().monitor);
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS);
+  // And the swing's calibration comes back with Revert.
+  EXPECT_EQ(ack(h.command(Opcode::revert_calibration, kKey)), OK);
+  out = h.handle(RevertDone{swing_record(1.0, -0.5), false});
+  EXPECT_EQ(only<ApplyCalibration>(out)->record, swing_record(1.0, -0.5));
+}
+
+TEST(CalibrationSession, AdoptMonitorEstimateNeedsAnEstimateTheKeyAndNoSession) {
+  SessionSettings settings = test_settings();
+  settings.access_key = kKey;
+  SessionStart start;
+  start.active = swing_record(1.0, -0.5);
+  Harness h(settings, start);
+  const SessionState plain = h.session.state();
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS) << "no estimate yet";
+  EXPECT_TRUE(h.session.state() == plain);
+
+  h.handle(MonitorEstimateChanged{candidate(2.0, 0.0)});
+  const SessionState with_estimate = h.session.state();
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey + 1)),
+            CommandResult::not_authorized);
+  EXPECT_TRUE(h.session.state() == with_estimate);
+
+  // The monitor lost its verdict (e.g. a new reference): nothing to adopt.
+  h.handle(MonitorEstimateChanged{std::nullopt});
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS);
+
+  // A swing's result waiting for Commit takes precedence: no adoption behind its back.
+  h.handle(MonitorEstimateChanged{candidate(2.0, 0.0)});
+  ASSERT_EQ(ack(h.command(Opcode::start_calibration)), OK);
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS) << "collecting";
+  ASSERT_EQ(ack(h.command(Opcode::finish_calibration)), OK);
+  h.handle(ComputeDone{h.session.state().session_id, result(calib::Quality::good)});
+  ASSERT_EQ(h.state(), CalibrationState::ready);
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate, kKey)), RIS) << "ready";
+}
+
+TEST(CalibrationSession, AFailedAdoptionKeepsWhatIsAppliedAndTheEstimate) {
+  SessionStart start;
+  start.active = swing_record(1.0, -0.5);
+  Harness h(test_settings(), start);
+  h.handle(MonitorEstimateChanged{candidate(2.6, 0.7)});
+  ASSERT_EQ(ack(h.command(Opcode::adopt_monitor_estimate)), OK);
+  const SessionActions out = h.handle(CommitDone{false, false});
+  EXPECT_TRUE(all<ApplyCalibration>(out).empty());
+  EXPECT_EQ(h.state(), CalibrationState::committed);
+  EXPECT_EQ(h.reason(), can::Reason::storage_failed);
+  EXPECT_EQ(*h.session.state().active, swing_record(1.0, -0.5));
+  ASSERT_TRUE(h.session.state().monitor);
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate)), OK) << "tried again once fixed";
+}
+
+TEST(CalibrationSession, ASwingCommitDropsTheMonitorsEstimate) {
+  SessionStart start;
+  start.active = swing_record(1.0, -0.5);
+  Harness h(test_settings(), start);
+  h.handle(MonitorEstimateChanged{candidate(2.6, 0.7)});
+  ASSERT_EQ(ack(h.command(Opcode::start_calibration)), OK);
+  ASSERT_EQ(ack(h.command(Opcode::finish_calibration)), OK);
+  h.handle(ComputeDone{h.session.state().session_id, result(calib::Quality::good)});
+  ASSERT_EQ(ack(h.command(Opcode::commit_calibration)), OK);
+  h.handle(CommitDone{true, true});
+  EXPECT_FALSE(h.session.state().monitor);
+  EXPECT_EQ(ack(h.command(Opcode::adopt_monitor_estimate)), RIS);
 }
 
 TEST(CalibrationSession, CompletionsNobodyAskedForAreIgnored) {

@@ -31,6 +31,7 @@ bool leads_to(Opcode op, CalibrationState s) {
       return s == CalibrationState::idle || s == CalibrationState::committed;
     case Opcode::commit_calibration:
     case Opcode::revert_calibration:
+    case Opcode::adopt_monitor_estimate:
       return s == CalibrationState::committed;
     case Opcode::request_status:
     case Opcode::set_declination:
@@ -180,6 +181,11 @@ std::string ack_words(Opcode op, CommandResult result, std::optional<Calibration
           break;
         case Opcode::revert_calibration:
           why = "there is no previous calibration to go back to";
+          break;
+        case Opcode::adopt_monitor_estimate:
+          why =
+              "the mount monitor has no estimate yet (not enough turning since the last "
+              "calibration), or a calibration session is running";
           break;
         case Opcode::request_status:
         case Opcode::set_declination:

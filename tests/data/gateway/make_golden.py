@@ -83,6 +83,12 @@ def main():
     with_swing = copy.deepcopy(VALID_PAYLOAD)
     with_swing["swing"] = SWING
     write("calibration_valid_with_swing.json", text_of(document(with_swing)))
+    adopted = copy.deepcopy(with_swing)
+    adopted["source"] = "mount_monitor"
+    write("calibration_valid_from_monitor.json", text_of(document(adopted)))
+    bad_source = copy.deepcopy(with_swing)
+    bad_source["source"] = "guesswork"
+    write("calibration_bad_source.json", text_of(document(bad_source)))
     no_radius = copy.deepcopy(with_swing)
     no_radius["swing"]["radius_uT"] = 0.0
     write("calibration_swing_without_radius.json", text_of(document(no_radius)))
