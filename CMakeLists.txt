@@ -34,6 +34,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
 include(CgwCompileOptions)
+include(CgwManPage)
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -54,3 +55,5 @@ endif()
 if(CGW_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+include(CgwPackaging)

@@ -27,6 +27,51 @@ endif()
 
 set(CGW_GTEST_LIBS GTest::gmock GTest::gtest GTest::gtest_main)
 
+# Test executables are part of `all` unless CGW_TESTS_IN_ALL is OFF (the arm64 cross tree, whose
+# `all` is what the package needs; its CI stage builds the unit-tests-<module> targets below).
+option(CGW_TESTS_IN_ALL "Build the test executables with the default target" ON)
+
+# Groups of test executables, so that a CI stage builds only what it runs (no edit here when a
+# test is added): unit-tests-<module> (the cgw_add_unit_test executables of tests/<module>/),
+# unit-tests (all of them) and vcan-tests (everything the vcan tests run: their executables, the
+# targets their scripts name with $<TARGET_FILE:...>, and the installed programs, which the
+# end-to-end scripts start). tests/CMakeLists.txt creates them with cgw_add_test_group_targets().
+function(_cgw_group_test_target name)
+  if(NOT CGW_TESTS_IN_ALL)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+  file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REGEX REPLACE "/.*" "" module "${rel}")
+  set_property(GLOBAL APPEND PROPERTY CGW_UNIT_TEST_MODULES ${module})
+  set_property(GLOBAL APPEND PROPERTY CGW_UNIT_TESTS_${module} ${name})
+endfunction()
+
+function(_cgw_note_vcan_targets)
+  foreach(arg IN LISTS ARGN)
+    string(REGEX MATCHALL "\\$<TARGET_FILE:[^>]+>" refs "${arg}")
+    foreach(ref IN LISTS refs)
+      string(REGEX REPLACE "^\\$<TARGET_FILE:([^>]+)>$" "\\1" t "${ref}")
+      set_property(GLOBAL APPEND PROPERTY CGW_VCAN_TEST_TARGETS ${t})
+    endforeach()
+  endforeach()
+endfunction()
+
+function(cgw_add_test_group_targets)
+  get_property(modules GLOBAL PROPERTY CGW_UNIT_TEST_MODULES)
+  list(REMOVE_DUPLICATES modules)
+  set(all_unit)
+  foreach(m IN LISTS modules)
+    get_property(t GLOBAL PROPERTY CGW_UNIT_TESTS_${m})
+    add_custom_target(unit-tests-${m} DEPENDS ${t})
+    list(APPEND all_unit ${t})
+  endforeach()
+  add_custom_target(unit-tests DEPENDS ${all_unit})
+  get_property(vcan GLOBAL PROPERTY CGW_VCAN_TEST_TARGETS)
+  get_property(programs GLOBAL PROPERTY CGW_PROGRAMS)
+  list(REMOVE_DUPLICATES vcan)
+  add_custom_target(vcan-tests DEPENDS ${vcan} ${programs})
+endfunction()
+
 # cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...])
 # Every discovered case gets the label `unit` (gtest_discover_tests splits a list value of
 # PROPERTIES into separate properties, so a second label cannot be passed this way; select
@@ -37,6 +82,7 @@ function(cgw_add_unit_test name)
     message(FATAL_ERROR "cgw_add_unit_test(${name}): unknown arguments: ${A_UNPARSED_ARGUMENTS}")
   endif()
   add_executable(${name} ${A_SOURCES})
+  _cgw_group_test_target(${name})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
@@ -63,14 +109,18 @@ function(cgw_add_vcan_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(NOT CGW_TESTS_IN_ALL)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY CGW_VCAN_TEST_TARGETS ${name})
   if(CGW_VCAN_TESTS_ENABLED)
     _cgw_register_vcan(${name} ${A_IFACES} ${A_TIMEOUT} "${A_LABELS}"
                        $<TARGET_FILE:${name}> --gtest_color=no)
   endif()
 endfunction()
 
-# cgw_add_vcan_script_test(<name> COMMAND <cmd> [args...] [IFACES n] [TIMEOUT s]
-#                          [DEPENDS <target>...])
+# cgw_add_vcan_script_test(<name> COMMAND <cmd> [args...] [IFACES n] [TIMEOUT s])
+# Targets named in COMMAND as $<TARGET_FILE:x> are built by the vcan-tests target.
 # For tests written as scripts (candump/cansend clients, end-to-end runs of the binaries).
 function(cgw_add_vcan_script_test name)
   cmake_parse_arguments(A "" "IFACES;TIMEOUT" "COMMAND;LABELS" ${ARGN})
@@ -83,6 +133,7 @@ function(cgw_add_vcan_script_test name)
   if(NOT A_TIMEOUT)
     set(A_TIMEOUT 300)
   endif()
+  _cgw_note_vcan_targets(${A_COMMAND})
   if(CGW_VCAN_TESTS_ENABLED)
     _cgw_register_vcan(${name} ${A_IFACES} ${A_TIMEOUT} "${A_LABELS}" ${A_COMMAND})
   endif()

@@ -65,6 +65,11 @@ target_compile_definitions(cgw_gateway PRIVATE CGW_VERSION="${PROJECT_VERSION}")
 add_executable(compass-gateway main.cpp)
 target_link_libraries(compass-gateway PRIVATE cgw::gateway cgw::warnings)
 install(TARGETS compass-gateway RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Section 8: a daemon that systemd runs for the whole system (Debian policy 12.1 puts system
+# administration programs and daemons there), though it lives in /usr/bin so that it can also be
+# run by hand against a simulator.
+cgw_add_man_page(compass-gateway SECTION 8
+  DESCRIPTION "electronic compass to CAN bus gateway with misalignment calibration")
 
 # Deployment: the hardened systemd unit and the example configuration, installed by
 # install_deployment.cmake at install time, so that `cmake --install --prefix P` and DESTDIR
@@ -77,6 +82,7 @@ install(CODE "
   set(CGW_BINDIR \"${CMAKE_INSTALL_BINDIR}\")
   set(CGW_SYSCONFDIR \"${CMAKE_INSTALL_SYSCONFDIR}\")
   set(CGW_DATADIR \"${CMAKE_INSTALL_DATADIR}\")
+  set(CGW_LOCALSTATEDIR \"${CMAKE_INSTALL_LOCALSTATEDIR}\")
   set(CGW_STAGING_DIR \"${CMAKE_CURRENT_BINARY_DIR}\")
 ")
 install(SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/install_deployment.cmake)

@@ -7,3 +7,6 @@ foreach(sub calib serial can gateway pipeline profiles ctl e2e)
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# unit-tests-<module>, unit-tests, vcan-tests (cmake/CgwTesting.cmake): what a CI stage builds.
+cgw_add_test_group_targets()
