@@ -88,8 +88,8 @@ function(cgw_add_unit_test name)
   _cgw_group_test_target(${name})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The paths come from cgw_test_paths at link time, not as -D: see tests/support/test_paths.hpp.
+  target_link_libraries(${name} PRIVATE cgw_test_paths)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS unit TIMEOUT 300)
 endfunction()
@@ -110,8 +110,8 @@ function(cgw_add_vcan_test name)
   add_executable(${name} ${A_SOURCES})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The paths come from cgw_test_paths at link time, not as -D: see tests/support/test_paths.hpp.
+  target_link_libraries(${name} PRIVATE cgw_test_paths)
   if(NOT CGW_TESTS_IN_ALL)
     set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
   endif()

@@ -1,6 +1,15 @@
 # Test tree: one folder per module. Unit tests need nothing but the host; tests labelled `vcan`
 # run through tools/vcan-run (see cmake/CgwTesting.cmake). A module folder is picked up as soon
 # as it has a CMakeLists.txt, so modules grow independently.
+
+# The checkout's and the build tree's paths, compiled into this one library only (see
+# tests/support/test_paths.hpp): the other test objects stay the same from any clone.
+add_library(cgw_test_paths STATIC support/test_paths.cpp)
+target_include_directories(cgw_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cgw_test_paths PRIVATE
+  CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(cgw_test_paths PRIVATE cgw::warnings)
+
 add_subdirectory(foundation)
 foreach(sub calib serial can gateway pipeline profiles ctl e2e)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)

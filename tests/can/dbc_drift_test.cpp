@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "can/dbc_writer.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace {
 
@@ -33,7 +34,7 @@ std::string first_difference(const std::string& file, const std::string& generat
 }
 
 TEST(DbcDrift, ShippedDbcIsWhatTheCatalogGenerates) {
-  const std::string path = CGW_SOURCE_DIR "/dbc/compass_gateway.dbc";
+  const std::string path = cgw::test::source_dir() + "/dbc/compass_gateway.dbc";
   const std::string file = read_file(path);
   ASSERT_FALSE(file.empty()) << "cannot read " << path;
   const std::string generated = cgw::can::dbc_text(cgw::can::default_scheme(false));
@@ -41,9 +42,9 @@ TEST(DbcDrift, ShippedDbcIsWhatTheCatalogGenerates) {
       << path << " differs from the DBC the message catalog (can/message_catalog.hpp) generates, "
       << "at " << first_difference(file, generated) << "\n"
       << "Regenerate it from the source tree with:\n"
-      << "  cmake --build " CGW_BINARY_DIR " --target compass-decode && " CGW_BINARY_DIR
-         "/bin/compass-decode --print-dbc > dbc/compass_gateway.dbc\n"
-      << "(or: cmake --build " CGW_BINARY_DIR " --target dbc-regenerate)";
+      << "  cmake --build " << cgw::test::binary_dir() << " --target compass-decode && "
+      << cgw::test::binary_dir() << "/bin/compass-decode --print-dbc > dbc/compass_gateway.dbc\n"
+      << "(or: cmake --build " << cgw::test::binary_dir() << " --target dbc-regenerate)";
 }
 
 TEST(DbcDrift, OtherSchemesOnlyChangeIdentifiers) {

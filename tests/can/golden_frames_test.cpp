@@ -14,6 +14,7 @@
 #include "can/candump_format.hpp"
 #include "can/message_catalog.hpp"
 #include "can/signal_codec.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace {
 
@@ -27,7 +28,7 @@ struct Golden {
 };
 
 std::vector<Golden> load_golden() {
-  std::ifstream in(CGW_SOURCE_DIR "/tests/data/can/golden_frames.txt");
+  std::ifstream in(cgw::test::source_dir() + "/tests/data/can/golden_frames.txt");
   EXPECT_TRUE(in) << "cannot open golden_frames.txt";
   std::vector<Golden> out;
   std::string line;

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_paths.hpp"
+
 namespace cgw::ctl {
 namespace {
 
@@ -47,7 +49,7 @@ TEST(ProgressLines, OneLinePerTenPercentMatchesTheGoldenFile) {
   for (const auto& s : scripted_swing()) {
     if (auto l = lines.on_status(s)) got += *l + "\n";
   }
-  const std::string path = CGW_SOURCE_DIR "/tests/data/ctl/progress_lines.golden";
+  const std::string path = cgw::test::source_dir() + "/tests/data/ctl/progress_lines.golden";
   if (std::getenv("CGW_UPDATE_GOLDEN")) std::ofstream(path) << got;
   EXPECT_EQ(got, read_file(path));
   // 0 %, 10 %, ... 100 %: eleven lines.

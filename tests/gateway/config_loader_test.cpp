@@ -17,13 +17,14 @@
 #include "can/message_catalog.hpp"
 #include "gateway/config/config_names.hpp"
 #include "gateway/serial/protocol.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace cgw::gateway {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kSource = CGW_SOURCE_DIR;
+const std::string kSource = cgw::test::source_dir();
 const std::string kExample = kSource + "/gateway/compass-gateway.example.toml";
 
 ConfigOutcome run(std::vector<std::string> args) {

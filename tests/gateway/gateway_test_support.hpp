@@ -12,6 +12,7 @@
 #include "calib/units.hpp"
 #include "gateway/calibration/calibration_record.hpp"
 #include "gateway/persistence/utc_time_text.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace cgw::gateway::test {
 
@@ -51,7 +52,7 @@ inline void write_file(const std::filesystem::path& p, const std::string& text) 
 }
 
 inline std::filesystem::path golden(const std::string& name) {
-  return std::filesystem::path(CGW_SOURCE_DIR) / "tests/data/gateway" / name;
+  return std::filesystem::path(cgw::test::source_dir()) / "tests/data/gateway" / name;
 }
 
 inline SensorIdentity golden_identity() {

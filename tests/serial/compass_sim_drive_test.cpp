@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include "tests/support/test_paths.hpp"
 #include "tools/compass-sim/motion_script.hpp"
 #include "tools/compass-sim/sensor_model.hpp"
 #include "tools/compass-sim/truth_writer.hpp"
@@ -146,7 +147,7 @@ TEST(DriveScript, BadArgumentsThrow) {
 }
 
 TEST(TruthCsv, RecordsTheMountingAndTheDisturbance) {
-  const std::string path = std::string(CGW_BINARY_DIR) + "/compass_sim_drive_truth.csv";
+  const std::string path = cgw::test::binary_dir() + "/compass_sim_drive_truth.csv";
   {
     TruthWriter w(path);
     TruthState t;

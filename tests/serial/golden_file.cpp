@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_paths.hpp"
+
 namespace cgw::serial::test {
 namespace {
 
 std::string data_path(const std::string& name) {
-  return std::string(CGW_SOURCE_DIR) + "/tests/data/serial/" + name;
+  return cgw::test::source_dir() + "/tests/data/serial/" + name;
 }
 
 std::vector<std::string> split(std::string_view text, char sep) {

@@ -21,7 +21,7 @@ struct GoldenCase {
   std::string load_error;  // set on a single case when the file could not be read
 };
 
-// Reads CGW_SOURCE_DIR/tests/data/serial/<name>.
+// Reads <source>/tests/data/serial/<name>.
 std::vector<GoldenCase> load_golden(const std::string& name);
 
 struct HostileCase {

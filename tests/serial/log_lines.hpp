@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_paths.hpp"
+
 namespace cgw::serial::test {
 
 inline std::vector<std::string> log_lines(const std::string& name) {
-  std::ifstream in(std::string(CGW_SOURCE_DIR) + "/tests/data/serial/logs/" + name);
+  std::ifstream in(cgw::test::source_dir() + "/tests/data/serial/logs/" + name);
   std::vector<std::string> lines;
   std::string line;
   while (std::getline(in, line)) {

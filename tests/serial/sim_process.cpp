@@ -10,12 +10,14 @@
 
 #include <sys/wait.h>
 
+#include "tests/support/test_paths.hpp"
+
 extern char** environ;
 
 namespace cgw::serial::test {
 
 std::string compass_sim_path() {
-  return std::string(CGW_BINARY_DIR) + "/bin/compass-sim";
+  return cgw::test::binary_dir() + "/bin/compass-sim";
 }
 
 SimProcess::SimProcess(const std::vector<std::string>& args) {

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "can/dbc_writer.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace {
 
@@ -42,7 +43,7 @@ bool has(const std::string& text, const std::string& what) {
 }
 
 TEST(J1939Dbc, ShippedDbcIsWhatTheCatalogGenerates) {
-  const std::string path = CGW_SOURCE_DIR "/dbc/compass_gateway_j1939.dbc";
+  const std::string path = cgw::test::source_dir() + "/dbc/compass_gateway_j1939.dbc";
   const std::string file = read_file(path);
   ASSERT_FALSE(file.empty()) << "cannot read " << path;
   const std::string generated = j1939_dbc_text();
@@ -50,9 +51,9 @@ TEST(J1939Dbc, ShippedDbcIsWhatTheCatalogGenerates) {
       << path << " differs from the DBC the J1939 catalog (can/j1939/j1939_catalog.hpp) "
       << "generates, at " << first_difference(file, generated) << "\n"
       << "Regenerate it from the source tree with:\n"
-      << "  " CGW_BINARY_DIR
-         "/bin/compass-decode --profile j1939 --print-dbc > dbc/compass_gateway_j1939.dbc\n"
-      << "(or: cmake --build " CGW_BINARY_DIR " --target dbc-regenerate)";
+      << "  " << cgw::test::binary_dir()
+      << "/bin/compass-decode --profile j1939 --print-dbc > dbc/compass_gateway_j1939.dbc\n"
+      << "(or: cmake --build " << cgw::test::binary_dir() << " --target dbc-regenerate)";
 }
 
 TEST(J1939Dbc, CarriesTheJ1939Attributes) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "can/dbc_writer.hpp"
+#include "tests/support/test_paths.hpp"
 
 namespace {
 
@@ -34,7 +35,7 @@ std::string first_difference(const std::string& file, const std::string& generat
 }
 
 TEST(N2kDbc, ShippedDbcIsWhatTheCatalogGenerates) {
-  const std::string path = CGW_SOURCE_DIR "/dbc/compass_gateway_nmea2000.dbc";
+  const std::string path = cgw::test::source_dir() + "/dbc/compass_gateway_nmea2000.dbc";
   const std::string file = read_file(path);
   ASSERT_FALSE(file.empty()) << "cannot read " << path;
   const std::string generated = cgw::can::n2k::n2k_dbc_text();
@@ -42,10 +43,10 @@ TEST(N2kDbc, ShippedDbcIsWhatTheCatalogGenerates) {
       << path << " differs from the DBC the NMEA 2000 catalog (can/nmea2000/n2k_catalog.hpp) "
       << "generates, at " << first_difference(file, generated) << "\n"
       << "Regenerate it from the source tree with:\n"
-      << "  " CGW_BINARY_DIR
-         "/bin/compass-decode --profile nmea2000 --print-dbc > "
+      << "  " << cgw::test::binary_dir()
+      << "/bin/compass-decode --profile nmea2000 --print-dbc > "
          "dbc/compass_gateway_nmea2000.dbc\n"
-      << "(or: cmake --build " CGW_BINARY_DIR " --target dbc-regenerate)";
+      << "(or: cmake --build " << cgw::test::binary_dir() << " --target dbc-regenerate)";
 }
 
 TEST(N2kDbc, DescribesTheSingleFramePgnsAsExtendedFrames) {

@@ -1,0 +1,15 @@
+#include "tests/support/test_paths.hpp"
+
+namespace cgw::test {
+
+const std::string& source_dir() {
+  static const std::string dir = CGW_SOURCE_DIR;
+  return dir;
+}
+
+const std::string& binary_dir() {
+  static const std::string dir = CGW_BINARY_DIR;
+  return dir;
+}
+
+}  // namespace cgw::test

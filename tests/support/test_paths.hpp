@@ -1,0 +1,15 @@
+// Where the tests find their inputs and the built programs: the source tree (golden data, the
+// shipped DBC files, the example config) and the build tree (bin/, scratch files). Defined in one
+// translation unit so that the checkout's absolute path is on the command line of that unit only:
+// every other test object then hashes the same from any clone, and ccache reuses it
+// (docs/testing.md "CI").
+#pragma once
+
+#include <string>
+
+namespace cgw::test {
+
+const std::string& source_dir();  // the checkout, absolute
+const std::string& binary_dir();  // the build tree, absolute
+
+}  // namespace cgw::test
