@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -134,8 +133,11 @@ TEST(ConfigLoader, ExampleDocsAndHelpMentionEveryKey) {
     const std::string name = k.key.substr(k.key.find('.') + 1);
     const std::string section = "[" + k.key.substr(0, k.key.find('.')) + "]";
     // In the example either set (`name =`) or, for keys unset by default, commented out.
-    const std::regex line("(^|\n)(# )?" + name + " = ");
-    EXPECT_TRUE(std::regex_search(example, line)) << k.key << " missing in the example file";
+    // (A plain search: <regex> made this the slowest test file to compile.)
+    const std::string lines = "\n" + example;
+    EXPECT_TRUE(lines.find("\n" + name + " = ") != std::string::npos ||
+                lines.find("\n# " + name + " = ") != std::string::npos)
+        << k.key << " missing in the example file";
     EXPECT_THAT(example, HasSubstr("\n" + section + "\n"));
     EXPECT_THAT(example, HasSubstr("[" + k.flag + "]")) << k.flag << " not in the example";
     EXPECT_THAT(docs, HasSubstr("`" + k.key + "`")) << k.key << " not in docs/configuration.md";

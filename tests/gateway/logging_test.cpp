@@ -2,7 +2,6 @@
 // the level; $JOURNAL_STREAM is matched against stderr's device and inode.
 #include "gateway/logging/logging.hpp"
 
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -39,8 +38,9 @@ TEST(Logging, JournalFormatHasPriorityPrefixesAndNoTimestamp) {
 
 TEST(Logging, PlainFormatHasTimestampAndLevel) {
   const std::string text = log_lines(LogLevel::info, LogFormat::plain);
-  const std::regex line(R"(\d{4}-\d\d-\d\d \d\d:\d\d:\d\d\.\d{3} warning: sensor disconnected)");
-  EXPECT_TRUE(std::regex_search(text, line)) << text;
+  // gtest's POSIX regex, not <regex> (which costs the most compile time of any header here).
+  EXPECT_THAT(text, ::testing::ContainsRegex("[0-9]{4}-[0-9]{2}-[0-9]{2} [0-9]{2}:[0-9]{2}:[0-9]{2}"
+                                             "\\.[0-9]{3} warning: sensor disconnected"));
   EXPECT_THAT(text, HasSubstr("info: calibration loaded"));
   EXPECT_THAT(text, ::testing::Not(HasSubstr("debug 1")));  // below the level
   EXPECT_THAT(text, ::testing::Not(HasSubstr("<6>")));
