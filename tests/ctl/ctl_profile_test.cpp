@@ -15,6 +15,7 @@
 #include "can/j1939/native_payloads.hpp"
 #include "can/nmea2000/proprietary.hpp"
 #include "can/nmea2000/standard_pgns.hpp"
+#include "tests/support/test_paths.hpp"
 #include "tools/compass-ctl/command_exchange.hpp"
 
 namespace cgw::ctl {
@@ -24,7 +25,7 @@ using can::CommandResult;
 using can::Opcode;
 
 std::vector<can_frame> golden(const std::string& file) {
-  std::ifstream in(CGW_SOURCE_DIR "/tests/data/ctl/" + file);
+  std::ifstream in(cgw::test::source_dir() + "/tests/data/ctl/" + file);
   std::vector<can_frame> out;
   std::string line;
   while (std::getline(in, line)) {
