@@ -125,15 +125,22 @@ class Reader {
   std::string error_;
 };
 
-std::optional<Eigen::Vector2d> vector2(const json& v) {
-  if (!v.is_array() || v.size() != 2) return std::nullopt;
-  Eigen::Vector2d out;
-  for (std::size_t i = 0; i < 2; ++i) {
-    if (!v[i].is_number()) return std::nullopt;
-    out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
-    if (!std::isfinite(out[static_cast<Eigen::Index>(i)])) return std::nullopt;
+// An array of exactly N finite numbers.
+template <int N>
+std::optional<Eigen::Matrix<double, N, 1>> finite_vector(const json& v) {
+  if (!v.is_array() || v.size() != static_cast<std::size_t>(N)) return std::nullopt;
+  Eigen::Matrix<double, N, 1> out;
+  for (int i = 0; i < N; ++i) {
+    const json& x = v[static_cast<std::size_t>(i)];
+    if (!x.is_number()) return std::nullopt;
+    out[i] = x.get<double>();
+    if (!std::isfinite(out[i])) return std::nullopt;
   }
   return out;
+}
+
+std::optional<Eigen::Vector2d> vector2(const json& v) {
+  return finite_vector<2>(v);
 }
 
 std::optional<calib::InPlaneIron> iron_from_json(const json& j, Reader& outer) {
@@ -174,14 +181,7 @@ std::optional<calib::InPlaneIron> iron_from_json(const json& j, Reader& outer) {
 }
 
 std::optional<Eigen::Vector3d> vector3(const json& v) {
-  if (!v.is_array() || v.size() != 3) return std::nullopt;
-  Eigen::Vector3d out;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!v[i].is_number()) return std::nullopt;
-    out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
-    if (!std::isfinite(out[static_cast<Eigen::Index>(i)])) return std::nullopt;
-  }
-  return out;
+  return finite_vector<3>(v);
 }
 
 std::optional<SwingGeometry> swing_from_json(const json& j, Reader& outer) {
