@@ -120,7 +120,13 @@ class E2eCommandFlood(unittest.TestCase):
         time.sleep(WINDOW_S)
         log_before = len(gw.log_text().splitlines())
         cpu0 = cpu_seconds(gw.proc.pid)
+        # Each counter read is bracketed by two clock readings: a gateway frame between them may
+        # or may not be in the count, and the accounting below allows exactly those. (The window
+        # used to be [t_flood, t_end + 0.5), which missed the gateway's frames sent between its
+        # edges and the counter reads: under a loaded host a few of them, "198156 != 198159".)
+        t_a0 = time.time()
         tx0 = tx_packets()
+        t_b0 = time.time()
         t_flood = time.time()
         flood = subprocess.Popen(["cangen", "vcan0", "-I", f"{COMMAND_ID:X}", "-g", "0",
                                   "-p", "10"], stdout=subprocess.DEVNULL,
@@ -131,7 +137,9 @@ class E2eCommandFlood(unittest.TestCase):
         t_end = time.time()
         cpu1 = cpu_seconds(gw.proc.pid)
         time.sleep(0.5)
+        t_a1 = time.time()
         tx1 = tx_packets()
+        t_b1 = time.time()
         log_during = len(gw.log_text().splitlines()) - log_before
         # After: the output, and one real command (its ack must not queue behind the flood's).
         from cgw_client import GatewayClient  # noqa: E402
@@ -146,9 +154,14 @@ class E2eCommandFlood(unittest.TestCase):
         gw.stop()
         frames = parse_candump(dump.path)
 
-        # Every frame on vcan0 in the window but the gateway's own is the flood's.
-        gateway_frames = [f for f in frames if t_flood <= f.t < t_end + 0.5]
-        sent = tx1 - tx0 - len(gateway_frames)
+        # Every frame counted between the two reads but the gateway's own is the flood's: the
+        # gateway's frames surely counted lie between the reads, those possibly counted span
+        # both reads' brackets.
+        gateway_surely = [f for f in frames if t_b0 <= f.t <= t_a1]
+        gateway_possibly = [f for f in frames if t_a0 <= f.t <= t_b1]
+        sent_max = tx1 - tx0 - len(gateway_surely)
+        sent_min = tx1 - tx0 - len(gateway_possibly)
+        sent = sent_max
         rate_sent = sent / (t_end - t_flood)
         acks_flood = between(frames, ACK_ID, t_flood, t_end + 0.5)
         # Acks of flood frames after the flood ended (the issue saw them for a second).
@@ -190,8 +203,10 @@ class E2eCommandFlood(unittest.TestCase):
         self.assertGreaterEqual(len(acks_flood), BUDGET_PER_S * (t_end - t_flood) * 0.9,
                                 "the budget answers, it does not go silent")
         self.assertEqual(late_acks, [], "acks kept coming after the flood")
-        self.assertEqual(len(acks_flood) + dropped + kernel, sent,
-                         "every flood frame answered or counted")
+        accounted = len(acks_flood) + dropped + kernel
+        self.assertTrue(sent_min <= accounted <= sent_max,
+                        f"every flood frame answered or counted: {accounted} accounted for, "
+                        f"{sent_min}..{sent_max} sent")
         self.assertLessEqual(log_during, 5, "the log is amplifying the flood")
         self.assertEqual(result, "Ok")
         self.failed = False
