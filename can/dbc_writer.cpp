@@ -75,6 +75,14 @@ void append_values(std::string& out, std::uint32_t id, const SignalSpec& s) {
   out += "VAL_ " + std::to_string(id) + " " + std::string(s.name) + entries + " ;\n";
 }
 
+// " M" for the multiplexor, " mN" for a signal of page N, "" for the others (DBC simple
+// multiplexing).
+std::string multiplex_indicator(const SignalSpec& s) {
+  if (s.multiplexor) return " M";
+  if (s.page >= 0) return " m" + std::to_string(s.page);
+  return {};
+}
+
 }  // namespace
 
 std::uint32_t dbc_message_id(canid_t id) noexcept {
@@ -98,11 +106,12 @@ std::string dbc_text(const DbcDocument& doc) {
     out += "BO_ " + std::to_string(id) + " " + std::string(m.name) + ": " + std::to_string(m.dlc) +
            " " + std::string(m.transmitter) + "\n";
     for (const SignalSpec& s : m.signals) {
-      out += " SG_ " + std::string(s.name) + " : " + std::to_string(s.start_bit) + "|" +
-             std::to_string(s.length) + "@1" + (s.is_signed ? "-" : "+") + " (" +
-             shortest_decimal(s.scale) + "," + shortest_decimal(s.offset) + ") [" +
-             shortest_decimal(s.minimum) + "|" + shortest_decimal(s.maximum) + "] \"" +
-             std::string(s.unit) + "\" " + std::string(m.receiver) + "\n";
+      out += " SG_ " + std::string(s.name) + multiplex_indicator(s) + " : " +
+             std::to_string(s.start_bit) + "|" + std::to_string(s.length) + "@1" +
+             (s.is_signed ? "-" : "+") + " (" + shortest_decimal(s.scale) + "," +
+             shortest_decimal(s.offset) + ") [" + shortest_decimal(s.minimum) + "|" +
+             shortest_decimal(s.maximum) + "] \"" + std::string(s.unit) + "\" " +
+             std::string(m.receiver) + "\n";
     }
     out += "\n";
   }

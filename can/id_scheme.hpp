@@ -5,7 +5,7 @@
 //   standard (11-bit, default): id = base + slot * 0x10  + node    base 0x500, node 0..15
 //   extended (29-bit, option):  id = base + slot * 0x100 + node    base 0x18FF4000, node 0..253
 //
-// A base covers a block of 16 slots (10 used; the rest is room to grow without moving the base
+// A base covers a block of 16 slots (11 used; the rest is room to grow without moving the base
 // or the filters). The extended layout is a J1939 Proprietary B frame (priority 6, PGN 0xFF40 +
 // slot) with the node id as source address, except for the addressed command pair, which is
 // J1939 Proprietary A (PGN 61184 = 0xEF00, PDU1) as in the J1939 profile: Proprietary B cannot
@@ -38,8 +38,9 @@ enum class MessageKind : std::uint8_t {
   gateway_health = 7,
   gateway_counters = 8,
   gateway_drops = 9,
+  compass_integrity = 10,
 };
-inline constexpr std::size_t kMessageKindCount = 10;
+inline constexpr std::size_t kMessageKindCount = 11;
 // The slots one base reserves (kMessageKindCount of them are used).
 inline constexpr std::size_t kSlotCount = 16;
 

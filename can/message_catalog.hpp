@@ -365,6 +365,145 @@ inline constexpr std::array kGatewayDropsSignals{
                       "start-up."),
 };
 
+// ---- CompassIntegrity: three pages behind the multiplexor Page ----------------------------------
+
+constexpr SignalSpec on_page(SignalSpec s, IntegrityPage page) {
+  s.page = static_cast<std::int16_t>(page);
+  return s;
+}
+
+// An estimated mount angle: int14, 0.01 deg, [-81.92, 81.90], 0x1FFF = not available.
+constexpr SignalSpec mount_angle_signal(std::string_view name, std::uint8_t start,
+                                        IntegrityPage page, std::string_view comment) {
+  return on_page({.name = name,
+                  .start_bit = start,
+                  .length = 14,
+                  .is_signed = true,
+                  .scale = 0.01,
+                  .minimum = -81.92,
+                  .maximum = 81.90,
+                  .unit = "deg",
+                  .not_available_raw = 0x1FFF,
+                  .comment = comment},
+                 page);
+}
+
+// The 1-sigma of an estimated mount angle: 0.01 deg, [0, 2.54], saturating ("at least").
+constexpr SignalSpec mount_sigma_signal(std::string_view name, std::uint8_t start,
+                                        IntegrityPage page, std::string_view comment) {
+  return on_page({.name = name,
+                  .start_bit = start,
+                  .length = 8,
+                  .scale = 0.01,
+                  .minimum = 0.0,
+                  .maximum = 2.54,
+                  .unit = "deg",
+                  .not_available_raw = 0xFF,
+                  .out_of_range = OutOfRange::saturate,
+                  .comment = comment},
+                 page);
+}
+
+inline constexpr std::array kCompassIntegritySignals{
+    [] {
+      SignalSpec page = enum_signal("Page", 0, 4, &enum_wire_name<IntegrityPage>,
+                                    "Which part of the integrity report this frame carries: "
+                                    "Mount, Tilt or Disturbance (the multiplexor).");
+      page.multiplexor = true;
+      return page;
+    }(),
+    on_page(enum_signal("MountState", 4, 3, &enum_wire_name<MountState>,
+                        "The mount monitor's verdict on the committed calibration, from "
+                        "ordinary driving: Unknown (not enough turning yet), Consistent, "
+                        "ShiftSuspected (the mount moved; MountAlpha/MountBeta estimate the new "
+                        "one, AdoptMonitorEstimate commits it), NoReference (no calibration with "
+                        "a swing to compare with)."),
+            IntegrityPage::mount),
+    mount_angle_signal("MountAlpha", 7, IntegrityPage::mount,
+                       "The monitor's estimate of the misalignment alpha from the turning in "
+                       "its window (as CalibrationResult.Alpha)."),
+    mount_angle_signal("MountBeta", 21, IntegrityPage::mount,
+                       "The monitor's estimate of the misalignment beta."),
+    mount_sigma_signal("MountSigmaAlpha", 35, IntegrityPage::mount,
+                       "Estimated 1-sigma uncertainty of MountAlpha."),
+    mount_sigma_signal("MountSigmaBeta", 43, IntegrityPage::mount,
+                       "Estimated 1-sigma uncertainty of MountBeta."),
+    on_page(SignalSpec{.name = "WindowTurning",
+                       .start_bit = 51,
+                       .length = 13,
+                       .minimum = 0.0,
+                       .maximum = 8190.0,
+                       .unit = "deg",
+                       .not_available_raw = 0x1FFF,
+                       .out_of_range = OutOfRange::saturate,
+                       .comment = "Accumulated turning in the monitor's window (its forgetting "
+                                  "horizon), the current block included."},
+            IntegrityPage::mount),
+    mount_angle_signal("TiltAlpha", 4, IntegrityPage::tilt,
+                       "Alpha estimated from the long-run mean of the device's measured tilt "
+                       "over driving (roads are level on average); not available without tilt "
+                       "data."),
+    mount_angle_signal("TiltBeta", 18, IntegrityPage::tilt,
+                       "Beta estimated from the long-run mean tilt."),
+    mount_sigma_signal("TiltSigmaAlpha", 32, IntegrityPage::tilt,
+                       "Estimated 1-sigma uncertainty of TiltAlpha."),
+    mount_sigma_signal("TiltSigmaBeta", 40, IntegrityPage::tilt,
+                       "Estimated 1-sigma uncertainty of TiltBeta."),
+    on_page(flag_signal("EstimatesDisagree", 48,
+                        "Yes when the magnetic (Mount) and the tilt estimate differ by more "
+                        "than 4 combined sigma on either angle: the accelerometer and the "
+                        "magnetometer are not aligned with each other, or one of them moved."),
+            IntegrityPage::tilt),
+    on_page(flag_signal("Disturbed", 4,
+                        "Yes while the field departs from the calibration's in magnitude or "
+                        "inclination (a steel structure, a passing truck): Heading is the "
+                        "measured one, degraded, and CompassHeading.SensorState is "
+                        "FieldDisturbed."),
+            IntegrityPage::disturbance),
+    on_page(SignalSpec{.name = "MagnitudeDeviation",
+                       .start_bit = 6,
+                       .length = 12,
+                       .is_signed = true,
+                       .scale = 0.05,
+                       .minimum = -102.4,
+                       .maximum = 102.3,
+                       .unit = "uT",
+                       .not_available_raw = 0x7FF,
+                       .out_of_range = OutOfRange::saturate,
+                       .comment = "Field magnitude of the latest sample minus the calibration's."},
+            IntegrityPage::disturbance),
+    on_page(SignalSpec{.name = "InclinationDeviation",
+                       .start_bit = 18,
+                       .length = 13,
+                       .is_signed = true,
+                       .scale = 0.05,
+                       .minimum = -204.8,
+                       .maximum = 204.7,
+                       .unit = "deg",
+                       .not_available_raw = 0xFFF,
+                       .out_of_range = OutOfRange::saturate,
+                       .comment = "Field inclination (dip) of the latest sample minus the "
+                                  "calibration's."},
+            IntegrityPage::disturbance),
+    on_page(SignalSpec{.name = "HeadingSigma",
+                       .start_bit = 31,
+                       .length = 11,
+                       .scale = 0.05,
+                       .minimum = 0.0,
+                       .maximum = 102.3,
+                       .unit = "deg",
+                       .not_available_raw = 0x7FF,
+                       .out_of_range = OutOfRange::saturate,
+                       .comment = "Estimated 1-sigma uncertainty of CompassHeading.Heading: the "
+                                  "calibration's sigma, the noise and, while Disturbed, the "
+                                  "heading error the observed deviation could cause (and a "
+                                  "suspected mount shift)."},
+            IntegrityPage::disturbance),
+    on_page(count_signal("Disturbances", 42, 16, "",
+                         "Disturbances detected (the flag raised) since start-up."),
+            IntegrityPage::disturbance),
+};
+
 }  // namespace catalog_detail
 
 // The catalog, indexed by MessageKind.
@@ -428,6 +567,16 @@ inline constexpr std::array<MessageSpec, kMessageKindCount> kMessageCatalog{{
      .comment = "Cumulative counts of frames lost or refused since start-up, once a second; they "
                 "wrap modulo 2^16: the count between two frames is their difference modulo 2^16.",
      .signals = catalog_detail::kGatewayDropsSignals},
+    {.kind = MessageKind::compass_integrity,
+     .name = "CompassIntegrity",
+     .cycle_time_ms = 1000,
+     .fast_cycle_time_ms = 200,
+     .comment = "Compass integrity while driving (docs/calibration.md): the mount monitor, the "
+                "tilt-based mount estimate and the field disturbance detector, one page each "
+                "(multiplexor Page). Every page once a second and at once when its state "
+                "changes; the Disturbance page every 200 ms (GenMsgCycleTimeFast) while "
+                "Disturbed.",
+     .signals = catalog_detail::kCompassIntegritySignals},
 }};
 
 constexpr const MessageSpec& message_spec(MessageKind kind) noexcept {

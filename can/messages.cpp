@@ -158,6 +158,38 @@ constexpr std::size_t kDrpBudget = signal_index(kDrops, "CommandsDroppedBudget")
 constexpr std::size_t kDrpFramesDropped = signal_index(kDrops, "CanFramesDropped");
 constexpr std::size_t kDrpCommandsRejected = signal_index(kDrops, "CommandsRejected");
 
+// ---- CompassIntegrity -------------------------------------------------------------------------
+constexpr auto kIntegrity = MessageKind::compass_integrity;
+constexpr std::size_t kIntPage = signal_index(kIntegrity, "Page");
+constexpr std::size_t kIntMountState = signal_index(kIntegrity, "MountState");
+constexpr std::size_t kIntMountAlpha = signal_index(kIntegrity, "MountAlpha");
+constexpr std::size_t kIntMountBeta = signal_index(kIntegrity, "MountBeta");
+constexpr std::size_t kIntMountSigmaAlpha = signal_index(kIntegrity, "MountSigmaAlpha");
+constexpr std::size_t kIntMountSigmaBeta = signal_index(kIntegrity, "MountSigmaBeta");
+constexpr std::size_t kIntWindowTurning = signal_index(kIntegrity, "WindowTurning");
+constexpr std::size_t kIntTiltAlpha = signal_index(kIntegrity, "TiltAlpha");
+constexpr std::size_t kIntTiltBeta = signal_index(kIntegrity, "TiltBeta");
+constexpr std::size_t kIntTiltSigmaAlpha = signal_index(kIntegrity, "TiltSigmaAlpha");
+constexpr std::size_t kIntTiltSigmaBeta = signal_index(kIntegrity, "TiltSigmaBeta");
+constexpr std::size_t kIntDisagree = signal_index(kIntegrity, "EstimatesDisagree");
+constexpr std::size_t kIntDisturbed = signal_index(kIntegrity, "Disturbed");
+constexpr std::size_t kIntMagnitude = signal_index(kIntegrity, "MagnitudeDeviation");
+constexpr std::size_t kIntInclination = signal_index(kIntegrity, "InclinationDeviation");
+constexpr std::size_t kIntHeadingSigma = signal_index(kIntegrity, "HeadingSigma");
+constexpr std::size_t kIntDisturbances = signal_index(kIntegrity, "Disturbances");
+
+FrameBuilder<kIntegrity> integrity_page(IntegrityPage page) noexcept {
+  FrameBuilder<kIntegrity> b;
+  b.set(kIntPage, as_physical(page));
+  return b;
+}
+
+// A CompassIntegrity frame of our node carrying `page`.
+bool is_integrity_page(const can_frame& f, const IdScheme& ids, IntegrityPage page) noexcept {
+  return is_ours(kIntegrity, f, ids) &&
+         FrameReader<kIntegrity>(f).raw(kIntPage) == static_cast<std::int64_t>(page);
+}
+
 }  // namespace
 
 can_frame encode(const CompassHeadingMsg& m, const IdScheme& ids) noexcept {
@@ -365,6 +397,72 @@ std::optional<GatewayDropsMsg> decode(const can_frame& f, const IdScheme& ids) n
       .commands_dropped_budget = static_cast<std::uint16_t>(r.raw(kDrpBudget)),
       .can_frames_dropped = static_cast<std::uint16_t>(r.raw(kDrpFramesDropped)),
       .commands_rejected = static_cast<std::uint16_t>(r.raw(kDrpCommandsRejected))};
+}
+
+can_frame encode(const CompassIntegrityMountMsg& m, const IdScheme& ids) noexcept {
+  return integrity_page(IntegrityPage::mount)
+      .set(kIntMountState, as_physical(m.state))
+      .set(kIntMountAlpha, m.alpha_deg)
+      .set(kIntMountBeta, m.beta_deg)
+      .set(kIntMountSigmaAlpha, m.sigma_alpha_deg)
+      .set(kIntMountSigmaBeta, m.sigma_beta_deg)
+      .set(kIntWindowTurning, m.window_turning_deg)
+      .build(ids);
+}
+
+can_frame encode(const CompassIntegrityTiltMsg& m, const IdScheme& ids) noexcept {
+  return integrity_page(IntegrityPage::tilt)
+      .set(kIntTiltAlpha, m.alpha_deg)
+      .set(kIntTiltBeta, m.beta_deg)
+      .set(kIntTiltSigmaAlpha, m.sigma_alpha_deg)
+      .set(kIntTiltSigmaBeta, m.sigma_beta_deg)
+      .set(kIntDisagree, m.estimates_disagree ? 1.0 : 0.0)
+      .build(ids);
+}
+
+can_frame encode(const CompassIntegrityDisturbanceMsg& m, const IdScheme& ids) noexcept {
+  return integrity_page(IntegrityPage::disturbance)
+      .set(kIntDisturbed, m.disturbed ? 1.0 : 0.0)
+      .set(kIntMagnitude, m.magnitude_deviation_uT)
+      .set(kIntInclination, m.inclination_deviation_deg)
+      .set(kIntHeadingSigma, m.heading_sigma_deg)
+      .set(kIntDisturbances, as_physical(m.disturbances))
+      .build(ids);
+}
+
+template <>
+std::optional<CompassIntegrityMountMsg> decode(const can_frame& f, const IdScheme& ids) noexcept {
+  if (!is_integrity_page(f, ids, IntegrityPage::mount)) return std::nullopt;
+  const FrameReader<kIntegrity> r(f);
+  return CompassIntegrityMountMsg{.state = r.enumeration<MountState>(kIntMountState),
+                                  .alpha_deg = r.value(kIntMountAlpha),
+                                  .beta_deg = r.value(kIntMountBeta),
+                                  .sigma_alpha_deg = r.value(kIntMountSigmaAlpha),
+                                  .sigma_beta_deg = r.value(kIntMountSigmaBeta),
+                                  .window_turning_deg = r.value(kIntWindowTurning)};
+}
+
+template <>
+std::optional<CompassIntegrityTiltMsg> decode(const can_frame& f, const IdScheme& ids) noexcept {
+  if (!is_integrity_page(f, ids, IntegrityPage::tilt)) return std::nullopt;
+  const FrameReader<kIntegrity> r(f);
+  return CompassIntegrityTiltMsg{.alpha_deg = r.value(kIntTiltAlpha),
+                                 .beta_deg = r.value(kIntTiltBeta),
+                                 .sigma_alpha_deg = r.value(kIntTiltSigmaAlpha),
+                                 .sigma_beta_deg = r.value(kIntTiltSigmaBeta),
+                                 .estimates_disagree = r.flag(kIntDisagree)};
+}
+
+template <>
+std::optional<CompassIntegrityDisturbanceMsg> decode(const can_frame& f,
+                                                     const IdScheme& ids) noexcept {
+  if (!is_integrity_page(f, ids, IntegrityPage::disturbance)) return std::nullopt;
+  const FrameReader<kIntegrity> r(f);
+  return CompassIntegrityDisturbanceMsg{.disturbed = r.flag(kIntDisturbed),
+                                        .magnitude_deviation_uT = r.value(kIntMagnitude),
+                                        .inclination_deviation_deg = r.value(kIntInclination),
+                                        .heading_sigma_deg = r.value(kIntHeadingSigma),
+                                        .disturbances = r.integer<std::uint32_t>(kIntDisturbances)};
 }
 
 CommandDecode decode_gateway_command(const can_frame& f, const IdScheme& ids) noexcept {

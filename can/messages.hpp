@@ -90,7 +90,7 @@ struct CalibrationResultMsg {
   std::optional<double> sigma_alpha_deg;  // 1-sigma
   std::optional<double> sigma_beta_deg;
   std::optional<Quality> quality;  // nullopt: no calibration to judge (raw 15, not available)
-  bool active = false;  // this calibration is the one applied
+  bool active = false;             // this calibration is the one applied
 
   friend bool operator==(const CalibrationResultMsg&, const CalibrationResultMsg&) = default;
 };
@@ -130,6 +130,41 @@ struct GatewayDropsMsg {
   friend bool operator==(const GatewayDropsMsg&, const GatewayDropsMsg&) = default;
 };
 
+// CompassIntegrity, one struct per page (the multiplexor Page is implied by the type). Angles in
+// degrees as in CalibrationResultMsg; the deviations are measured minus the calibration's.
+struct CompassIntegrityMountMsg {
+  MountState state = MountState::no_reference;
+  std::optional<double> alpha_deg;  // the monitor's estimate from its window
+  std::optional<double> beta_deg;
+  std::optional<double> sigma_alpha_deg;
+  std::optional<double> sigma_beta_deg;
+  std::optional<double> window_turning_deg;
+
+  friend bool operator==(const CompassIntegrityMountMsg&,
+                         const CompassIntegrityMountMsg&) = default;
+};
+
+struct CompassIntegrityTiltMsg {
+  std::optional<double> alpha_deg;  // from the long-run mean device tilt
+  std::optional<double> beta_deg;
+  std::optional<double> sigma_alpha_deg;
+  std::optional<double> sigma_beta_deg;
+  bool estimates_disagree = false;
+
+  friend bool operator==(const CompassIntegrityTiltMsg&, const CompassIntegrityTiltMsg&) = default;
+};
+
+struct CompassIntegrityDisturbanceMsg {
+  bool disturbed = false;
+  std::optional<double> magnitude_deviation_uT;
+  std::optional<double> inclination_deviation_deg;
+  std::optional<double> heading_sigma_deg;  // 1-sigma of CompassHeading.Heading
+  std::optional<std::uint32_t> disturbances;
+
+  friend bool operator==(const CompassIntegrityDisturbanceMsg&,
+                         const CompassIntegrityDisturbanceMsg&) = default;
+};
+
 // Encoders: the frame to send, ID from `ids` (node ids.node_id). The 29-bit command pair is
 // addressed (can/id_scheme.hpp): a command from `sender`, an ack to `to`, the sender of the
 // command it answers (both ignored with 11-bit IDs).
@@ -145,6 +180,9 @@ can_frame encode(const CalibrationResultMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const GatewayHealthMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const GatewayCountersMsg& m, const IdScheme& ids) noexcept;
 can_frame encode(const GatewayDropsMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const CompassIntegrityMountMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const CompassIntegrityTiltMsg& m, const IdScheme& ids) noexcept;
+can_frame encode(const CompassIntegrityDisturbanceMsg& m, const IdScheme& ids) noexcept;
 
 // Decoders: nullopt unless `f` is message M of node ids.node_id with its exact layout (29-bit
 // command pair: from or to any peer).
@@ -171,6 +209,13 @@ template <>
 std::optional<GatewayCountersMsg> decode(const can_frame&, const IdScheme&) noexcept;
 template <>
 std::optional<GatewayDropsMsg> decode(const can_frame&, const IdScheme&) noexcept;
+// The CompassIntegrity pages: nullopt also for a frame of another page.
+template <>
+std::optional<CompassIntegrityMountMsg> decode(const can_frame&, const IdScheme&) noexcept;
+template <>
+std::optional<CompassIntegrityTiltMsg> decode(const can_frame&, const IdScheme&) noexcept;
+template <>
+std::optional<CompassIntegrityDisturbanceMsg> decode(const can_frame&, const IdScheme&) noexcept;
 
 // The gateway's view of a received frame: is it a command for us, and is it well formed? Every
 // outcome except not_a_command must be answered with a GatewayCommandAck (Malformed for the

@@ -83,6 +83,8 @@ constexpr std::string_view wire_name(SensorState v) noexcept {
       return "Disconnected";
     case SensorState::device_alarm:
       return "DeviceAlarm";
+    case SensorState::field_disturbed:
+      return "FieldDisturbed";
   }
   return {};
 }
@@ -127,6 +129,32 @@ constexpr std::string_view wire_name(Reason v) noexcept {
       return "AccelDisagrees";
     case Reason::non_finite_input:
       return "NonFiniteInput";
+  }
+  return {};
+}
+
+constexpr std::string_view wire_name(IntegrityPage v) noexcept {
+  switch (v) {
+    case IntegrityPage::mount:
+      return "Mount";
+    case IntegrityPage::tilt:
+      return "Tilt";
+    case IntegrityPage::disturbance:
+      return "Disturbance";
+  }
+  return {};
+}
+
+constexpr std::string_view wire_name(MountState v) noexcept {
+  switch (v) {
+    case MountState::unknown:
+      return "Unknown";
+    case MountState::consistent:
+      return "Consistent";
+    case MountState::shift_suspected:
+      return "ShiftSuspected";
+    case MountState::no_reference:
+      return "NoReference";
   }
   return {};
 }

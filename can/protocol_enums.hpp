@@ -49,6 +49,9 @@ enum class SensorState : std::uint8_t {
   no_data = 1,       // connected, but no valid sample for the configured time
   disconnected = 2,  // the serial device is gone; the reader is reconnecting
   device_alarm = 3,  // the device flags its own reading unusable
+  // A valid sample whose field departs from the calibration's (magnitude or inclination): the
+  // heading is the measured one but degraded; CompassIntegrity carries its 1-sigma.
+  field_disturbed = 4,
 };
 
 // CalibrationResult.Quality
@@ -85,6 +88,21 @@ enum class CalibrationFileState : std::uint8_t {
   missing = 1,       // no file: running uncompensated
   other_sensor = 2,  // made with another sensor/protocol: ignored, running uncompensated
   corrupt = 3,       // unreadable or bad checksum: ignored, running uncompensated
+};
+
+// CompassIntegrity.Page: which part of the integrity report a frame carries.
+enum class IntegrityPage : std::uint8_t {
+  mount = 0,        // the mount monitor's state and magnetic estimate
+  tilt = 1,         // the tilt-based estimate of the mount
+  disturbance = 2,  // the field disturbance detector and the heading's 1-sigma
+};
+
+// CompassIntegrity.MountState: the mount monitor's verdict on the committed calibration.
+enum class MountState : std::uint8_t {
+  unknown = 0,          // not enough turning since the calibration yet
+  consistent = 1,       // the driving agrees with the committed alpha, beta
+  shift_suspected = 2,  // the mount has moved: MountAlpha/MountBeta estimate the new one
+  no_reference = 3,     // no calibration with a swing to compare with: nothing is monitored
 };
 
 // GatewayHealth.BusState

@@ -97,9 +97,15 @@ std::uint64_t insert_raw(std::uint64_t payload, const SignalSpec& s, std::int64_
 can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
                      std::span<const std::int64_t> raw) noexcept {
   std::uint64_t payload = ~std::uint64_t{0};  // unused bits are sent as 1s
+  const auto raw_at = [&](std::size_t i) {
+    return i < raw.size() ? raw[i] : missing_raw(m.signals[i]);
+  };
+  const std::size_t mux = multiplexor_index(m);
+  const std::int64_t page = mux < m.signals.size() ? raw_at(mux) : -1;
   for (std::size_t i = 0; i < m.signals.size(); ++i) {
     const SignalSpec& s = m.signals[i];
-    payload = insert_raw(payload, s, i < raw.size() ? raw[i] : missing_raw(s));
+    if (!carried_in(s, page)) continue;
+    payload = insert_raw(payload, s, raw_at(i));
   }
   can_frame f{};
   f.can_id = can_id(m.kind, ids);
@@ -122,9 +128,12 @@ can_frame encode_physical(const MessageSpec& m, const IdScheme& ids,
 DecodedSignals decode_signals(const MessageSpec& m, const can_frame& f) noexcept {
   DecodedSignals out;
   const std::uint64_t payload = payload_of(f);
+  const std::size_t mux = multiplexor_index(m);
+  const std::int64_t page = mux < m.signals.size() ? extract_raw(payload, m.signals[mux]) : -1;
   for (const SignalSpec& s : m.signals) {
     if (out.count == out.values.size()) break;
-    out.values[out.count++] = interpret(s, extract_raw(payload, s));
+    out.values[out.count++] = carried_in(s, page) ? interpret(s, extract_raw(payload, s))
+                                                  : SignalValue{SignalStatus::absent, 0, 0.0};
   }
   return out;
 }

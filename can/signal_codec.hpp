@@ -34,6 +34,7 @@ enum class SignalStatus : std::uint8_t {
   valid,
   not_available,
   out_of_range,  // neither valid nor the not-available value: a sender bug, never a number
+  absent,        // a page signal of a multiplexed message that this frame's page does not carry
 };
 
 struct SignalValue {
@@ -54,8 +55,9 @@ std::int64_t extract_raw(std::uint64_t payload, const SignalSpec& s) noexcept;  
 std::uint64_t insert_raw(std::uint64_t payload, const SignalSpec& s, std::int64_t raw) noexcept;
 
 // A whole message from raw values in catalog signal order (missing trailing values are
-// missing_raw; unused bits are 1s). The ID is can_id(m.kind, ids): the 29-bit command pair
-// between the node and kDefaultToolAddress (can/id_scheme.hpp).
+// missing_raw; unused bits are 1s). In a multiplexed message only the signals of the page that
+// raw[multiplexor] names are written; the others' bits stay 1s. The ID is can_id(m.kind, ids): the
+// 29-bit command pair between the node and kDefaultToolAddress (can/id_scheme.hpp).
 can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
                      std::span<const std::int64_t> raw) noexcept;
 
@@ -63,8 +65,8 @@ can_frame encode_raw(const MessageSpec& m, const IdScheme& ids,
 can_frame encode_physical(const MessageSpec& m, const IdScheme& ids,
                           std::span<const std::optional<double>> physical) noexcept;
 
-// Every signal of `m` from `f`'s payload, in catalog order. The caller checks ID and DLC first
-// (see has_layout_of).
+// Every signal of `m` from `f`'s payload, in catalog order; the page signals a multiplexed
+// frame does not carry are `absent`. The caller checks ID and DLC first (see has_layout_of).
 struct DecodedSignals {
   std::array<SignalValue, kMaxSignalsPerMessage> values{};
   std::size_t count = 0;

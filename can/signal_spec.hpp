@@ -43,7 +43,18 @@ struct SignalSpec {
   OutOfRange out_of_range = OutOfRange::not_available;
   ValueNameFn value_name = nullptr;  // enumerations only
   std::string_view comment{};        // what it means; the writer appends range and NA rules
+  // Multiplexing (DBC "M" and "mN"), for a message with more to say than 8 bytes hold: the
+  // multiplexor's raw value (the page) says which page signals a frame carries. A signal with
+  // page >= 0 is present only in frames of that page; page -1 is present in every frame.
+  bool multiplexor = false;
+  std::int16_t page = -1;
 };
+
+// True when signal `s` is carried by a frame whose multiplexor is `page_raw` (every signal of a
+// message without a multiplexor is).
+constexpr bool carried_in(const SignalSpec& s, std::int64_t page_raw) noexcept {
+  return s.page < 0 || s.page == page_raw;
+}
 
 enum class Sender : std::uint8_t { gateway, service_tool };
 
@@ -59,6 +70,14 @@ struct MessageSpec {
 };
 
 // The largest signal count of any message (fixed-size arrays in the generic codec).
-inline constexpr std::size_t kMaxSignalsPerMessage = 12;
+inline constexpr std::size_t kMaxSignalsPerMessage = 20;
+
+// The index of the message's multiplexor signal, or signals.size() when it has none.
+constexpr std::size_t multiplexor_index(const MessageSpec& m) noexcept {
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    if (m.signals[i].multiplexor) return i;
+  }
+  return m.signals.size();
+}
 
 }  // namespace cgw::can

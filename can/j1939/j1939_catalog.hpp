@@ -47,8 +47,9 @@ enum class J1939MessageKind : std::uint8_t {
   gateway_drops,
   gateway_command,
   gateway_command_ack,
+  compass_integrity,
 };
-inline constexpr std::size_t kJ1939MessageKindCount = 12;
+inline constexpr std::size_t kJ1939MessageKindCount = 13;
 
 // Who a message goes to: everyone (PDU2), the gateway (PDU1, from the service tool) or the
 // service tool (PDU1, the gateway's answer to the sender of a command).
@@ -278,6 +279,18 @@ inline constexpr std::array<J1939MessageSpec, kJ1939MessageKindCount> kJ1939Cata
      .signals = message_spec(MessageKind::gateway_command_ack).signals,
      .spns = j1939_catalog_detail::kNoSpns<MessageKind::gateway_command_ack>,
      .native = MessageKind::gateway_command_ack},
+    {.kind = J1939MessageKind::compass_integrity,
+     .name = "CompassIntegrity",
+     .pgn = kPgnCompassIntegrity,
+     .priority = 6,
+     .cycle_time_ms = message_spec(MessageKind::compass_integrity).cycle_time_ms,
+     .fast_cycle_time_ms = message_spec(MessageKind::compass_integrity).fast_cycle_time_ms,
+     .comment = "Proprietary B PGN 65354 (0xFF4A): the native CompassIntegrity (mount monitor, "
+                "tilt estimate, field disturbance; one page per frame, multiplexor Page). Its "
+                "conditions are also DTCs in DM1.",
+     .signals = message_spec(MessageKind::compass_integrity).signals,
+     .spns = j1939_catalog_detail::kNoSpns<MessageKind::compass_integrity>,
+     .native = MessageKind::compass_integrity},
 }};
 
 constexpr const J1939MessageSpec& j1939_message_spec(J1939MessageKind kind) noexcept {

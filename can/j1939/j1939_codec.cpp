@@ -74,10 +74,16 @@ DecodedSignals decode_signals(const J1939MessageSpec& m,
                               std::span<const std::uint8_t> payload) noexcept {
   DecodedSignals out;
   const std::uint64_t bits = payload_bits(payload);
+  std::int64_t page = -1;  // a multiplexed native message (CompassIntegrity): its page
+  for (const SignalSpec& s : m.signals) {
+    if (s.multiplexor) page = extract_raw(bits, s);
+  }
   for (std::size_t i = 0; i < m.signals.size(); ++i) {
     if (out.count == out.values.size()) break;
     const SignalSpec& s = m.signals[i];
-    out.values[out.count++] = interpret_parameter(s, spn_of(m, i), extract_raw(bits, s));
+    out.values[out.count++] = carried_in(s, page)
+                                  ? interpret_parameter(s, spn_of(m, i), extract_raw(bits, s))
+                                  : SignalValue{SignalStatus::absent, 0, 0.0};
   }
   return out;
 }

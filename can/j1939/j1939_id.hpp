@@ -75,6 +75,7 @@ inline constexpr std::uint32_t kPgnCalibrationResult = 0xFF46;  // 65350
 inline constexpr std::uint32_t kPgnGatewayHealth = 0xFF47;      // 65351
 inline constexpr std::uint32_t kPgnGatewayCounters = 0xFF48;    // 65352
 inline constexpr std::uint32_t kPgnGatewayDrops = 0xFF49;       // 65353
+inline constexpr std::uint32_t kPgnCompassIntegrity = 0xFF4A;   // 65354
 
 constexpr bool is_proprietary_b(std::uint32_t pgn) noexcept {
   return pgn >= kPgnProprietaryBFirst && pgn <= kPgnProprietaryBLast;

@@ -68,6 +68,15 @@ std::array<std::uint8_t, 8> native_payload(const GatewayCommandAckMsg& m) noexce
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandMsg& m) noexcept {
   return data_of(encode(m, kScheme));
 }
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityMountMsg& m) noexcept {
+  return data_of(encode(m, kScheme));
+}
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityTiltMsg& m) noexcept {
+  return data_of(encode(m, kScheme));
+}
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityDisturbanceMsg& m) noexcept {
+  return data_of(encode(m, kScheme));
+}
 
 template <>
 std::optional<CompassHeadingMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
@@ -100,6 +109,19 @@ std::optional<GatewayCountersMsg> decode_native(std::span<const std::uint8_t> p)
 template <>
 std::optional<GatewayDropsMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
   return decode_as<GatewayDropsMsg>(MessageKind::gateway_drops, p);
+}
+template <>
+std::optional<CompassIntegrityMountMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
+  return decode_as<CompassIntegrityMountMsg>(MessageKind::compass_integrity, p);
+}
+template <>
+std::optional<CompassIntegrityTiltMsg> decode_native(std::span<const std::uint8_t> p) noexcept {
+  return decode_as<CompassIntegrityTiltMsg>(MessageKind::compass_integrity, p);
+}
+template <>
+std::optional<CompassIntegrityDisturbanceMsg> decode_native(
+    std::span<const std::uint8_t> p) noexcept {
+  return decode_as<CompassIntegrityDisturbanceMsg>(MessageKind::compass_integrity, p);
 }
 template <>
 std::optional<GatewayCommandAckMsg> decode_native(std::span<const std::uint8_t> p) noexcept {

@@ -25,6 +25,9 @@ std::array<std::uint8_t, 8> native_payload(const GatewayCountersMsg& m) noexcept
 std::array<std::uint8_t, 8> native_payload(const GatewayDropsMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandAckMsg& m) noexcept;
 std::array<std::uint8_t, 8> native_payload(const GatewayCommandMsg& m) noexcept;
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityMountMsg& m) noexcept;
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityTiltMsg& m) noexcept;
+std::array<std::uint8_t, 8> native_payload(const CompassIntegrityDisturbanceMsg& m) noexcept;
 
 // A native message from a payload: nullopt unless it has exactly 8 bytes (for GatewayCommandMsg:
 // unless decode_native_command says ok).
@@ -47,6 +50,13 @@ template <>
 std::optional<GatewayCountersMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>
 std::optional<GatewayDropsMsg> decode_native(std::span<const std::uint8_t>) noexcept;
+// The CompassIntegrity pages: nullopt also for a payload of another page.
+template <>
+std::optional<CompassIntegrityMountMsg> decode_native(std::span<const std::uint8_t>) noexcept;
+template <>
+std::optional<CompassIntegrityTiltMsg> decode_native(std::span<const std::uint8_t>) noexcept;
+template <>
+std::optional<CompassIntegrityDisturbanceMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>
 std::optional<GatewayCommandAckMsg> decode_native(std::span<const std::uint8_t>) noexcept;
 template <>

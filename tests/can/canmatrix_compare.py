@@ -68,8 +68,14 @@ def main():
         decoded = frame.decode(data)
         seen_cases.add((exp["message"], exp["case"]))
         if table:
-            text = "  ".join(f"{s.name}={fmt(s, decoded[s.name])}" for s in frame.signals)
+            text = "  ".join(f"{s.name}={fmt(s, decoded[s.name])}" for s in frame.signals
+                             if s.name in decoded)
             print(f"{line}  | canmatrix: {frame.name}  {text}")
+        # A multiplexed frame carries its page's signals only: canmatrix must decode exactly the
+        # signals the encoder wrote, no more (another page's bits read as values) and no fewer.
+        if set(decoded) != set(exp["signals"]):
+            failures.append(f"{where}: canmatrix decodes {sorted(decoded)}, the encoder wrote "
+                            f"{sorted(exp['signals'])}")
         for name, given in exp["signals"].items():
             signal = frame.signal_by_name(name)
             if signal is None or name not in decoded:

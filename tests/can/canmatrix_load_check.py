@@ -25,11 +25,25 @@ REQUIRED = {
     "GatewayCounters": ["SerialLinesAccepted", "SerialLinesRejected"],
     "GatewayDrops": ["CanRxDroppedKernel", "CommandsDroppedBudget", "CanFramesDropped",
                      "CommandsRejected"],
+    "CompassIntegrity": ["Page", "MountState", "MountAlpha", "MountBeta", "MountSigmaAlpha",
+                         "MountSigmaBeta", "WindowTurning", "TiltAlpha", "TiltBeta",
+                         "TiltSigmaAlpha", "TiltSigmaBeta", "EstimatesDisagree", "Disturbed",
+                         "MagnitudeDeviation", "InclinationDeviation", "HeadingSigma",
+                         "Disturbances"],
+}
+# The multiplexed message: its multiplexor and which page (its value) each other signal is on.
+MULTIPLEXED = {
+    "CompassIntegrity": ("Page", {"MountState": 0, "MountAlpha": 0, "MountBeta": 0,
+                                  "MountSigmaAlpha": 0, "MountSigmaBeta": 0, "WindowTurning": 0,
+                                  "TiltAlpha": 1, "TiltBeta": 1, "TiltSigmaAlpha": 1,
+                                  "TiltSigmaBeta": 1, "EstimatesDisagree": 1, "Disturbed": 2,
+                                  "MagnitudeDeviation": 2, "InclinationDeviation": 2,
+                                  "HeadingSigma": 2, "Disturbances": 2}),
 }
 CYCLE_MS = {"CompassHeading": 100, "CompassField": 100, "CompassFieldRaw": 100,
             "CalibrationStatus": 5000, "GatewayHealth": 1000, "GatewayCommand": 0,
             "GatewayCommandAck": 0, "CalibrationResult": 0, "GatewayCounters": 1000,
-            "GatewayDrops": 1000}
+            "GatewayDrops": 1000, "CompassIntegrity": 1000}
 # Cumulative wrapping counters: every raw value is a count, so they have no not-available value
 # (their comment says so instead).
 CUMULATIVE = {"GatewayCounters", "GatewayDrops"}
@@ -70,6 +84,17 @@ def main():
                 failures.append(f"{message}.{s.name}: no NotAvailable VAL_ entry")
             if not s.is_little_endian:
                 failures.append(f"{message}.{s.name}: not little-endian")
+    for message, (mux, pages) in MULTIPLEXED.items():
+        frame = names.get(message)
+        if frame is None:
+            continue
+        if not frame.is_multiplexed:
+            failures.append(f"{message}: canmatrix does not see it multiplexed")
+        for s in frame.signals:
+            expected = "Multiplexor" if s.name == mux else pages.get(s.name)
+            if s.multiplex != expected:
+                failures.append(f"{message}.{s.name}: multiplex {s.multiplex!r}, expected "
+                                f"{expected!r}")
     heading = names.get("CompassHeading")
     if heading is not None:
         ref = heading.signal_by_name("HeadingReference")

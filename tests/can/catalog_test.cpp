@@ -62,6 +62,11 @@ TEST(MessageCatalog, HasExactlyTheRequiredMessageAndSignalNames) {
       {"GatewayCounters", {"SerialLinesAccepted", "SerialLinesRejected"}},
       {"GatewayDrops",
        {"CanRxDroppedKernel", "CommandsDroppedBudget", "CanFramesDropped", "CommandsRejected"}},
+      {"CompassIntegrity",
+       {"Page", "MountState", "MountAlpha", "MountBeta", "MountSigmaAlpha", "MountSigmaBeta",
+        "WindowTurning", "TiltAlpha", "TiltBeta", "TiltSigmaAlpha", "TiltSigmaBeta",
+        "EstimatesDisagree", "Disturbed", "MagnitudeDeviation", "InclinationDeviation",
+        "HeadingSigma", "Disturbances"}},
   };
   ASSERT_EQ(required.size(), kMessageCatalog.size());
   for (const Required& r : required) {
@@ -86,19 +91,53 @@ TEST(MessageCatalog, IsIndexedByKindAndNamesAreUnique) {
   }
 }
 
+// Within one frame: the signals of every page (and the multiplexor) plus those of one page.
 TEST(MessageCatalog, SignalsFitTheFrameWithoutOverlapping) {
   for (const MessageSpec& m : kMessageCatalog) {
     EXPECT_EQ(m.dlc, 8) << m.name;
-    std::uint64_t used = 0;
-    for (const SignalSpec& s : m.signals) {
-      ASSERT_GE(s.length, 1) << m.name << "." << s.name;
-      ASSERT_LE(s.length, 32) << m.name << "." << s.name;
-      ASSERT_LE(s.start_bit + s.length, m.dlc * 8) << m.name << "." << s.name;
-      const std::uint64_t bits = ((std::uint64_t{1} << s.length) - 1) << s.start_bit;
-      EXPECT_EQ(used & bits, 0u) << m.name << "." << s.name << " overlaps another signal";
-      used |= bits;
+    std::set<std::int64_t> pages{-1};
+    for (const SignalSpec& s : m.signals)
+      pages.insert(s.page);
+    for (const std::int64_t page : pages) {
+      std::uint64_t used = 0;
+      for (const SignalSpec& s : m.signals) {
+        if (s.page >= 0 && s.page != page) continue;
+        ASSERT_GE(s.length, 1) << m.name << "." << s.name;
+        ASSERT_LE(s.length, 32) << m.name << "." << s.name;
+        ASSERT_LE(s.start_bit + s.length, m.dlc * 8) << m.name << "." << s.name;
+        const std::uint64_t bits = ((std::uint64_t{1} << s.length) - 1) << s.start_bit;
+        EXPECT_EQ(used & bits, 0u) << m.name << "." << s.name << " overlaps another signal";
+        used |= bits;
+      }
     }
   }
+}
+
+// A multiplexed message has one multiplexor, signals of every page outside any page, and each
+// page value a named value of the multiplexor (its VAL_ table says which page is which).
+TEST(MessageCatalog, MultiplexedMessagesAreWellFormed) {
+  std::size_t multiplexed = 0;
+  for (const MessageSpec& m : kMessageCatalog) {
+    std::size_t muxes = 0;
+    for (const SignalSpec& s : m.signals) {
+      if (s.multiplexor) {
+        ++muxes;
+        EXPECT_LT(s.page, 0) << m.name << "." << s.name;
+        EXPECT_NE(s.value_name, nullptr) << m.name << "." << s.name;
+      }
+    }
+    EXPECT_LE(muxes, 1u) << m.name;
+    const std::size_t mux = multiplexor_index(m);
+    for (const SignalSpec& s : m.signals) {
+      if (s.page < 0) continue;
+      ASSERT_LT(mux, m.signals.size()) << m.name << "." << s.name << ": a page without multiplexor";
+      EXPECT_FALSE(m.signals[mux].value_name(s.page).empty()) << m.name << "." << s.name;
+    }
+    if (muxes == 1) ++multiplexed;
+  }
+  EXPECT_EQ(multiplexed, 1u) << "CompassIntegrity";
+  EXPECT_LT(multiplexor_index(message_spec(MessageKind::compass_integrity)),
+            message_spec(MessageKind::compass_integrity).signals.size());
 }
 
 TEST(MessageCatalog, EverySignalHasANotAvailableValueOutsideItsValidRange) {

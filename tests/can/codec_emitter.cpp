@@ -45,23 +45,56 @@ struct Case {
   MessageKind kind;
   can_frame frame;
   std::vector<std::optional<double>> physical;  // catalog order
+  std::vector<bool> carried;                    // catalog order; empty = every signal
 };
 
 // min / max / not-available of every signal at once, through the generic catalog codec. A
 // cumulative counter has no not-available value: its "na" case is what the codec sends for a
-// missing value, the minimum (and canmatrix must decode that count).
-Case generic_case(MessageKind kind, const std::string& label, const IdScheme& ids) {
+// missing value, the minimum (and canmatrix must decode that count). A multiplexed message gets
+// one case per page (`page` >= 0), its multiplexor set to the page: `physical` then holds the
+// carried signals only (nullopt elsewhere), and `carried` says which.
+Case generic_case(MessageKind kind, const std::string& label, const IdScheme& ids,
+                  std::int64_t page = -1) {
   const MessageSpec& m = message_spec(kind);
-  Case c{label, kind, {}, {}};
-  for (const SignalSpec& s : m.signals) {
-    if (label == "min") c.physical.push_back(s.minimum);
-    if (label == "max") c.physical.push_back(s.maximum);
-    if (label == "na") {
+  Case c{label, kind, {}, {}, {}};
+  const std::size_t mux = multiplexor_index(m);
+  for (std::size_t i = 0; i < m.signals.size(); ++i) {
+    const SignalSpec& s = m.signals[i];
+    c.carried.push_back(carried_in(s, page));
+    if (i == mux) {
+      c.physical.push_back(s.offset + static_cast<double>(page) * s.scale);
+    } else if (!c.carried.back()) {
+      c.physical.push_back(std::nullopt);
+    } else if (label == "min") {
+      c.physical.push_back(s.minimum);
+    } else if (label == "max") {
+      c.physical.push_back(s.maximum);
+    } else {
       c.physical.push_back(s.has_not_available ? std::nullopt : std::optional<double>(s.minimum));
     }
   }
   c.frame = encode_physical(m, ids, c.physical);
   return c;
+}
+
+// The pages of a multiplexed message (the named values of its multiplexor), {-1} otherwise.
+std::vector<std::int64_t> pages_of(const MessageSpec& m) {
+  const std::size_t mux = multiplexor_index(m);
+  if (mux == m.signals.size()) return {-1};
+  std::vector<std::int64_t> pages;
+  const RawRange r = valid_raw_range(m.signals[mux]);
+  for (std::int64_t raw = r.min; raw <= r.max; ++raw) {
+    if (!m.signals[mux].value_name(raw).empty()) pages.push_back(raw);
+  }
+  return pages;
+}
+
+// Which signals of `kind` a frame of `page` carries, catalog order.
+std::vector<bool> carried_on(MessageKind kind, IntegrityPage page) {
+  std::vector<bool> out;
+  for (const SignalSpec& s : message_spec(kind).signals)
+    out.push_back(carried_in(s, static_cast<std::int64_t>(page)));
+  return out;
 }
 
 template <class E>
@@ -72,8 +105,9 @@ double raw_of(E e) {
 // Typical values through the typed encoders the gateway uses.
 std::vector<Case> typical_cases(const IdScheme& ids) {
   std::vector<Case> out;
-  const auto add = [&](MessageKind kind, can_frame f, std::vector<std::optional<double>> p) {
-    out.push_back(Case{"typical", kind, f, std::move(p)});
+  const auto add = [&](MessageKind kind, can_frame f, std::vector<std::optional<double>> p,
+                       std::vector<bool> carried = {}) {
+    out.push_back(Case{"typical", kind, f, std::move(p), std::move(carried)});
   };
   add(MessageKind::compass_heading,
       encode(CompassHeadingMsg{123.456, -4.321, 12.345, HeadingReference::true_north, true,
@@ -109,6 +143,25 @@ std::vector<Case> typical_cases(const IdScheme& ids) {
       {72000000.0, 17.0});
   add(MessageKind::gateway_drops, encode(GatewayDropsMsg{1, 300, 0, 2}, ids),
       {1.0, 300.0, 0.0, 2.0});
+  // CompassIntegrity, one typical frame per page; catalog order: Page, the Mount page's 6, the
+  // Tilt page's 5, the Disturbance page's 5 (nullopt: not on this page).
+  const std::optional<double> no;
+  add(MessageKind::compass_integrity,
+      encode(CompassIntegrityMountMsg{MountState::shift_suspected, 2.61, -0.68, 0.14, 0.12, 4320.0},
+             ids),
+      {raw_of(IntegrityPage::mount), raw_of(MountState::shift_suspected), 2.61, -0.68, 0.14, 0.12,
+       4320.0, no, no, no, no, no, no, no, no, no, no},
+      carried_on(MessageKind::compass_integrity, IntegrityPage::mount));
+  add(MessageKind::compass_integrity,
+      encode(CompassIntegrityTiltMsg{1.05, -0.47, 0.31, 0.22, true}, ids),
+      {raw_of(IntegrityPage::tilt), no, no, no, no, no, no, 1.05, -0.47, 0.31, 0.22, 1.0, no, no,
+       no, no, no},
+      carried_on(MessageKind::compass_integrity, IntegrityPage::tilt));
+  add(MessageKind::compass_integrity,
+      encode(CompassIntegrityDisturbanceMsg{true, 4.9, -2.1, 14.2, 3}, ids),
+      {raw_of(IntegrityPage::disturbance), no, no, no, no, no, no, no, no, no, no, no, 1.0, 4.9,
+       -2.1, 14.2, 3.0},
+      carried_on(MessageKind::compass_integrity, IntegrityPage::disturbance));
   return out;
 }
 
@@ -147,8 +200,10 @@ int main(int argc, char** argv) {
 
   std::vector<Case> cases;
   for (const MessageSpec& m : kMessageCatalog) {
-    for (const char* label : {"min", "max", "na"})
-      cases.push_back(generic_case(m.kind, label, ids));
+    for (const std::int64_t page : pages_of(m)) {
+      for (const char* label : {"min", "max", "na"})
+        cases.push_back(generic_case(m.kind, label, ids, page));
+    }
   }
   for (Case& c : typical_cases(ids))
     cases.push_back(std::move(c));
@@ -165,6 +220,7 @@ int main(int argc, char** argv) {
     j["frame"] = format_log_frame(c.frame);
     json signals = json::object();
     for (std::size_t i = 0; i < m.signals.size(); ++i) {
+      if (!c.carried.empty() && !c.carried[i]) continue;  // another page's signal
       signals[std::string(m.signals[i].name)] = given(m.signals[i], c.physical[i]);
     }
     j["signals"] = signals;

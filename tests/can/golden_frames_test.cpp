@@ -75,9 +75,18 @@ TEST(GoldenFrames, DecodeToTheListedPhysicalValuesAndEncodeBackBitForBit) {
 
     const DecodedSignals d = decode_signals(*m, p.record.frame);
     std::vector<std::optional<double>> physical;
-    ASSERT_EQ(g.values.size(), m->signals.size()) << "every signal must be listed";
+    std::size_t carried = 0;
+    for (std::size_t i = 0; i < m->signals.size(); ++i) {
+      if (d.values[i].status != SignalStatus::absent) ++carried;
+    }
+    ASSERT_EQ(g.values.size(), carried) << "every signal the frame carries must be listed";
     for (std::size_t i = 0; i < m->signals.size(); ++i) {
       const SignalSpec& s = m->signals[i];
+      if (d.values[i].status == SignalStatus::absent) {  // another page's: the encoder skips it
+        EXPECT_EQ(g.values.count(std::string(s.name)), 0u) << s.name;
+        physical.push_back(std::nullopt);
+        continue;
+      }
       const auto it = g.values.find(std::string(s.name));
       ASSERT_NE(it, g.values.end()) << s.name;
       physical.push_back(it->second);

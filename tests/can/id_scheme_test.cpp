@@ -112,7 +112,7 @@ TEST(IdScheme, IdentifyInvertsCanIdForEveryMessageAndNode) {
 TEST(IdScheme, IdentifyRejectsForeignFrames) {
   const IdScheme s = default_scheme(false);
   EXPECT_FALSE(identify(0x4FF, s));
-  EXPECT_FALSE(identify(0x5A0, s));  // slot 10 is reserved
+  EXPECT_FALSE(identify(0x5B0, s));  // slot 11 is reserved
   EXPECT_FALSE(identify(0x600, s));  // outside the 16-slot block
   EXPECT_FALSE(identify(0x500 | CAN_EFF_FLAG, s));
   EXPECT_FALSE(identify(0x500 | CAN_RTR_FLAG, s));
@@ -120,7 +120,7 @@ TEST(IdScheme, IdentifyRejectsForeignFrames) {
   const IdScheme e = default_scheme(true);
   EXPECT_FALSE(identify(0x18FF4000u, e));                 // same bits, but a standard frame
   EXPECT_FALSE(identify(0x18FF40FEu | CAN_EFF_FLAG, e));  // node 254 is J1939's null address
-  EXPECT_FALSE(identify(0x18FF4A00u | CAN_EFF_FLAG, e));  // slot 10 is reserved
+  EXPECT_FALSE(identify(0x18FF4B00u | CAN_EFF_FLAG, e));  // slot 11 is reserved
   EXPECT_FALSE(identify(0x18FF5000u | CAN_EFF_FLAG, e));  // outside the block
 }
 

@@ -2,6 +2,7 @@
 // middle and at not-available, alone and together with all other signals; out-of-range rules.
 #include "can/signal_codec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -29,23 +30,52 @@ double middle(const SignalSpec& s) {
   return s.offset + static_cast<double>(raw) * s.scale;
 }
 
+// The pages a message's frames can carry: {-1} without a multiplexor, else every page value.
+std::vector<std::int64_t> pages_of(const MessageSpec& m) {
+  std::vector<std::int64_t> pages;
+  for (const SignalSpec& s : m.signals) {
+    if (s.page >= 0 && std::find(pages.begin(), pages.end(), s.page) == pages.end()) {
+      pages.push_back(s.page);
+    }
+  }
+  if (pages.empty()) pages.push_back(-1);
+  return pages;
+}
+
+// The physical value that selects `page` in the multiplexor (its raw step is the page).
+std::optional<double> page_value(const SignalSpec& mux, std::int64_t page) {
+  return mux.offset + static_cast<double>(page) * mux.scale;
+}
+
 TEST(SignalCodec, EverySignalRoundTripsAtLimitsMiddleAndNotAvailable) {
   for (const MessageSpec& m : kMessageCatalog) {
+    const std::size_t mux = multiplexor_index(m);
     for (std::size_t i = 0; i < m.signals.size(); ++i) {
       const SignalSpec& s = m.signals[i];
       SCOPED_TRACE(where(m, s));
       for (const std::optional<double> v :
            {std::optional<double>(s.minimum), std::optional<double>(s.maximum),
             std::optional<double>(middle(s)), std::optional<double>()}) {
-        // The signal alone, everything else not available ...
+        // The signal alone, everything else not available (in a multiplexed message: on the
+        // signal's page, or the first page for the signals of every page) ...
         std::vector<std::optional<double>> phys(m.signals.size());
+        std::int64_t page = -1;
+        if (mux < m.signals.size() && i != mux) {
+          page = s.page >= 0 ? s.page : pages_of(m).front();
+          phys[mux] = page_value(m.signals[mux], page);
+        }
         phys[i] = v;
+        if (i == mux) page = v ? std::llround((*v - s.offset) / s.scale) : s.not_available_raw;
         const can_frame f = encode_physical(m, kIds, phys);
         EXPECT_EQ(f.len, m.dlc);
         const DecodedSignals d = decode_signals(m, f);
         ASSERT_EQ(d.count, m.signals.size());
         for (std::size_t j = 0; j < d.count; ++j) {
-          if (j == i) continue;
+          if (j == i || j == mux) continue;
+          if (!carried_in(m.signals[j], page)) {
+            EXPECT_EQ(d.values[j].status, SignalStatus::absent) << m.signals[j].name;
+            continue;
+          }
           // A cumulative counter has no not-available value: a missing one is its minimum.
           EXPECT_EQ(d.values[j].status, m.signals[j].has_not_available ? SignalStatus::not_available
                                                                        : SignalStatus::valid)
@@ -69,18 +99,47 @@ TEST(SignalCodec, EverySignalRoundTripsAtLimitsMiddleAndNotAvailable) {
 
 TEST(SignalCodec, AllSignalsAtOnceDoNotDisturbEachOther) {
   for (const MessageSpec& m : kMessageCatalog) {
-    for (int which = 0; which < 3; ++which) {
-      std::vector<std::optional<double>> phys;
-      for (const SignalSpec& s : m.signals) {
-        phys.push_back(which == 0 ? s.minimum : which == 1 ? s.maximum : middle(s));
-      }
-      const DecodedSignals d = decode_signals(m, encode_physical(m, kIds, phys));
-      for (std::size_t i = 0; i < d.count; ++i) {
-        SCOPED_TRACE(where(m, m.signals[i]));
-        ASSERT_EQ(d.values[i].status, SignalStatus::valid);
-        EXPECT_NEAR(d.values[i].physical, *phys[i], m.signals[i].scale * 1e-6);
+    const std::size_t mux = multiplexor_index(m);
+    for (const std::int64_t page : pages_of(m)) {
+      for (int which = 0; which < 3; ++which) {
+        std::vector<std::optional<double>> phys;
+        for (const SignalSpec& s : m.signals) {
+          phys.push_back(which == 0 ? s.minimum : which == 1 ? s.maximum : middle(s));
+        }
+        if (mux < m.signals.size()) phys[mux] = page_value(m.signals[mux], page);
+        const DecodedSignals d = decode_signals(m, encode_physical(m, kIds, phys));
+        for (std::size_t i = 0; i < d.count; ++i) {
+          SCOPED_TRACE(where(m, m.signals[i]));
+          if (!carried_in(m.signals[i], page)) {
+            EXPECT_EQ(d.values[i].status, SignalStatus::absent);
+            continue;
+          }
+          ASSERT_EQ(d.values[i].status, SignalStatus::valid);
+          EXPECT_NEAR(d.values[i].physical, *phys[i], m.signals[i].scale * 1e-6);
+        }
       }
     }
+  }
+}
+
+// A page's frame leaves every other page's bits at 1 (the unused-bits rule), so a decoder that
+// ignores the multiplexor reads the other pages' signals as not available, never as numbers.
+TEST(SignalCodec, AMultiplexedFrameLeavesOtherPagesBitsAtOne) {
+  const MessageSpec& m = message_spec(MessageKind::compass_integrity);
+  const std::size_t mux = multiplexor_index(m);
+  ASSERT_LT(mux, m.signals.size());
+  for (const std::int64_t page : pages_of(m)) {
+    std::vector<std::optional<double>> phys;
+    for (const SignalSpec& s : m.signals)
+      phys.push_back(s.minimum);
+    phys[mux] = page_value(m.signals[mux], page);
+    const std::uint64_t payload = payload_of(encode_physical(m, kIds, phys));
+    std::uint64_t carried = 0;
+    for (const SignalSpec& s : m.signals) {
+      if (carried_in(s, page)) carried |= ((std::uint64_t{1} << s.length) - 1) << s.start_bit;
+    }
+    EXPECT_EQ(payload | carried, ~std::uint64_t{0}) << "page " << page;
+    EXPECT_EQ(extract_raw(payload, m.signals[mux]), page);
   }
 }
 

@@ -113,6 +113,8 @@ std::string sensor_words(can::SensorState s) {
       return "disconnected (reconnecting)";
     case can::SensorState::device_alarm:
       return "device alarm (the compass flags its reading unusable)";
+    case can::SensorState::field_disturbed:
+      return "magnetic disturbance (the heading is the measured one, degraded)";
   }
   return "state " + std::to_string(static_cast<int>(s));
 }

@@ -60,6 +60,10 @@ std::optional<can::MessageKind> GatewayView::apply(const can_frame& f, const can
     case can::MessageKind::gateway_drops:
       ok = take(drops, f, ids);
       break;
+    case can::MessageKind::compass_integrity:
+      ok = take(integrity_mount, f, ids) || take(integrity_tilt, f, ids) ||
+           take(integrity_disturbance, f, ids);
+      break;
     case can::MessageKind::gateway_command:
     case can::MessageKind::gateway_command_ack:
       return std::nullopt;

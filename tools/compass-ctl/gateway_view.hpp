@@ -46,6 +46,10 @@ struct GatewayView {
   std::optional<can::GatewayHealthMsg> health;
   std::optional<can::GatewayCountersMsg> counters;
   std::optional<can::GatewayDropsMsg> drops;
+  // CompassIntegrity, page by page (each frame carries one).
+  std::optional<can::CompassIntegrityMountMsg> integrity_mount;
+  std::optional<can::CompassIntegrityTiltMsg> integrity_tilt;
+  std::optional<can::CompassIntegrityDisturbanceMsg> integrity_disturbance;
   std::optional<can::n2k::Heartbeat> heartbeat;      // NMEA 2000 only
   std::optional<can::j1939::DiagnosticMessage> dm1;  // J1939 only: the active DTCs
   // When a heading with a value last came (NMEA 2000 sends "unknown" while the compass is gone).

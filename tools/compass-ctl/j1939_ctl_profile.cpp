@@ -49,6 +49,7 @@ bool take_native(MessageKind k, GatewayView& v, std::span<const std::uint8_t> p)
       return take(v.counters, p);
     case MessageKind::gateway_drops:
       return take(v.drops, p);
+    case MessageKind::compass_integrity:  // not carried on J1939 (its conditions are DTCs)
     case MessageKind::gateway_command:
     case MessageKind::gateway_command_ack:
       return false;

@@ -85,6 +85,7 @@ std::string describe(const can_frame& f, bool fd, const DecodeOptions& opt,
   }
   const DecodedSignals d = decode_signals(m, f);
   for (std::size_t i = 0; i < d.count; ++i) {
+    if (d.values[i].status == SignalStatus::absent) continue;  // another page's signal
     out += "  " + std::string(m.signals[i].name) + "=" + signal_text(m.signals[i], d.values[i]);
   }
   return out;
@@ -112,6 +113,8 @@ std::string signal_text(const SignalSpec& s, const SignalValue& v) {
       return std::string(kNotAvailableName);
     case SignalStatus::out_of_range:
       return "out-of-range(raw " + std::to_string(v.raw) + ")";
+    case SignalStatus::absent:
+      return "absent";
     case SignalStatus::valid:
       break;
   }

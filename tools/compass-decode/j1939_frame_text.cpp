@@ -46,6 +46,7 @@ std::string signals_text(const J1939MessageSpec& m, std::span<const std::uint8_t
   std::string out;
   const DecodedSignals d = j1939::decode_signals(m, payload);
   for (std::size_t i = 0; i < d.count; ++i) {
+    if (d.values[i].status == SignalStatus::absent) continue;  // another page's signal
     out += "  " + std::string(m.signals[i].name) + "=" + parameter_text(m, i, d.values[i]);
   }
   return out;

@@ -137,15 +137,20 @@ TEST(J1939Catalog, NativeMessagesReuseTheNativeSignalTables) {
   EXPECT_EQ(seen.size(), kMessageKindCount) << "every native message is on J1939";
 }
 
+// Per frame: the signals of every page plus those of one page (CompassIntegrity is multiplexed).
 TEST(J1939Catalog, SignalsFitEightBytesWithoutOverlap) {
   for (const J1939MessageSpec& m : kJ1939Catalog) {
-    std::uint64_t used = 0;
-    for (const SignalSpec& s : m.signals) {
-      ASSERT_LE(s.start_bit + s.length, 64) << m.name << "." << s.name;
-      const std::uint64_t mask =
-          (s.length == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << s.length) - 1) << s.start_bit;
-      EXPECT_EQ(used & mask, 0u) << m.name << "." << s.name << " overlaps";
-      used |= mask;
+    for (std::int16_t page = -1; page < 16; ++page) {
+      std::uint64_t used = 0;
+      for (const SignalSpec& s : m.signals) {
+        if (s.page >= 0 && s.page != page) continue;
+        ASSERT_LE(s.start_bit + s.length, 64) << m.name << "." << s.name;
+        const std::uint64_t mask =
+            (s.length == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << s.length) - 1)
+            << s.start_bit;
+        EXPECT_EQ(used & mask, 0u) << m.name << "." << s.name << " overlaps";
+        used |= mask;
+      }
     }
   }
 }

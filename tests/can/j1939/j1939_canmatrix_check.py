@@ -42,6 +42,7 @@ MESSAGES = {
     "GatewayHealth": (0x18FF4780, 0xFF47, 128, None, 6, 1000),
     "GatewayCounters": (0x18FF4880, 0xFF48, 128, None, 6, 1000),
     "GatewayDrops": (0x18FF4980, 0xFF49, 128, None, 6, 1000),
+    "CompassIntegrity": (0x18FF4A80, 0xFF4A, 128, None, 6, 1000),
     "GatewayCommand": (0x18EF80F9, 0xEF00, 249, 128, 6, 0),
     "GatewayCommandAck": (0x18EFF980, 0xEF00, 128, 249, 6, 0),
 }

@@ -236,6 +236,33 @@ void native_messages(Emitter& e) {
          {"CanFramesDropped", sig(drops.can_frames_dropped)},
          {"CommandsRejected", sig(drops.commands_rejected)}});
 
+  // CompassIntegrity: one frame per page (multiplexor Page); canmatrix decodes the page's signals.
+  const CompassIntegrityMountMsg mount{MountState::shift_suspected, 2.61, -0.68, 0.14, 0.12, 4320};
+  e.add("mount", J1939MessageKind::compass_integrity, native_payload(mount),
+        {{"Page", enum_sig(IntegrityPage::mount)},
+         {"MountState", enum_sig(mount.state)},
+         {"MountAlpha", sig(mount.alpha_deg)},
+         {"MountBeta", sig(mount.beta_deg)},
+         {"MountSigmaAlpha", sig(mount.sigma_alpha_deg)},
+         {"MountSigmaBeta", sig(mount.sigma_beta_deg)},
+         {"WindowTurning", sig(mount.window_turning_deg)}});
+  const CompassIntegrityTiltMsg tilt{std::nullopt, std::nullopt, std::nullopt, std::nullopt, false};
+  e.add("tilt", J1939MessageKind::compass_integrity, native_payload(tilt),
+        {{"Page", enum_sig(IntegrityPage::tilt)},
+         {"TiltAlpha", sig(std::nullopt)},
+         {"TiltBeta", sig(std::nullopt)},
+         {"TiltSigmaAlpha", sig(std::nullopt)},
+         {"TiltSigmaBeta", sig(std::nullopt)},
+         {"EstimatesDisagree", flag_sig(tilt.estimates_disagree)}});
+  const CompassIntegrityDisturbanceMsg dist{true, 4.9, -2.1, 14.2, 7};
+  e.add("disturbance", J1939MessageKind::compass_integrity, native_payload(dist),
+        {{"Page", enum_sig(IntegrityPage::disturbance)},
+         {"Disturbed", flag_sig(dist.disturbed)},
+         {"MagnitudeDeviation", sig(dist.magnitude_deviation_uT)},
+         {"InclinationDeviation", sig(dist.inclination_deviation_deg)},
+         {"HeadingSigma", sig(dist.heading_sigma_deg)},
+         {"Disturbances", sig(opt(dist.disturbances))}});
+
   const GatewayCommandMsg cmd{Opcode::set_declination, 12, -1250};
   e.add("typical", J1939MessageKind::gateway_command, native_payload(cmd),
         {{"Opcode", enum_sig(*cmd.opcode)},

@@ -27,6 +27,9 @@ CASES = [
                             Compensated=1, LevelAssumed=0, SensorState=0, Counter=254)),
     ("CompassHeading", dict(Heading=NA, Pitch=NA, Roll=NA, HeadingReference=0, Compensated=0,
                             LevelAssumed=NA, SensorState=2, Counter=5)),
+    # SensorState FieldDisturbed (4): a valid, degraded heading.
+    ("CompassHeading", dict(Heading="271.3", Pitch="2.5", Roll="-1.25", HeadingReference=0,
+                            Compensated=1, LevelAssumed=0, SensorState=4, Counter=42)),
     ("CompassField", dict(FieldX="18.52", FieldY="-3.07", FieldZ="44.91", Counter=17)),
     ("CompassField", dict(FieldX="-327.68", FieldY="327.66", FieldZ=NA, Counter=254)),
     ("CompassFieldRaw", dict(RawFieldX="18.77", RawFieldY="-2.95", RawFieldZ="44.63", Counter=17)),
@@ -69,7 +72,37 @@ CASES = [
                           CommandsRejected=2)),
     ("GatewayDrops", dict(CanRxDroppedKernel=65535, CommandsDroppedBudget=0,
                           CanFramesDropped=65535, CommandsRejected=65534)),
+    # Multiplexed: the signals of the page the multiplexor Page names (0 Mount, 1 Tilt,
+    # 2 Disturbance), the other pages' bits stay 1.
+    ("CompassIntegrity", dict(Page=0, MountState=2, MountAlpha="2.61", MountBeta="-0.68",
+                              MountSigmaAlpha="0.14", MountSigmaBeta="0.12",
+                              WindowTurning=4320)),
+    ("CompassIntegrity", dict(Page=0, MountState=3, MountAlpha=NA, MountBeta=NA,
+                              MountSigmaAlpha=NA, MountSigmaBeta=NA, WindowTurning=NA)),
+    ("CompassIntegrity", dict(Page=0, MountState=1, MountAlpha="-81.92", MountBeta="81.9",
+                              MountSigmaAlpha="2.54", MountSigmaBeta="0", WindowTurning=8190)),
+    ("CompassIntegrity", dict(Page=1, TiltAlpha="1.05", TiltBeta="-0.47", TiltSigmaAlpha="0.31",
+                              TiltSigmaBeta="0.22", EstimatesDisagree=0)),
+    ("CompassIntegrity", dict(Page=1, TiltAlpha=NA, TiltBeta=NA, TiltSigmaAlpha=NA,
+                              TiltSigmaBeta=NA, EstimatesDisagree=1)),
+    ("CompassIntegrity", dict(Page=2, Disturbed=1, MagnitudeDeviation="4.9",
+                              InclinationDeviation="-2.1", HeadingSigma="14.2", Disturbances=1)),
+    ("CompassIntegrity", dict(Page=2, Disturbed=0, MagnitudeDeviation="-102.4",
+                              InclinationDeviation="204.7", HeadingSigma="102.3",
+                              Disturbances=65534)),
+    ("CompassIntegrity", dict(Page=2, Disturbed=NA, MagnitudeDeviation=NA,
+                              InclinationDeviation=NA, HeadingSigma=NA, Disturbances=NA)),
 ]
+
+
+def carried(frame, values):
+    """The signals a frame carries: all, or in a multiplexed message the multiplexor, the
+    signals of every page and those of the page it names."""
+    mux = next((s for s in frame.signals if s.multiplex == "Multiplexor"), None)
+    if mux is None:
+        return list(frame.signals)
+    page = values[mux.name]
+    return [s for s in frame.signals if s.multiplex in (None, "Multiplexor") or s.multiplex == page]
 
 
 def na_raw(signal):
@@ -86,10 +119,11 @@ def main():
     print("# independently of the C++ encoder. Format: <ID>#<DATA>  <Message>  <Signal>=<value|NA>")
     for name, values in CASES:
         frame = db.frame_by_name(name)
-        assert sorted(values) == sorted(s.name for s in frame.signals), name
+        signals = carried(frame, values)
+        assert sorted(values) == sorted(s.name for s in signals), name
         raw = {}
         used = 0
-        for s in frame.signals:
+        for s in signals:
             v = values[s.name]
             # canmatrix's own scaling (Signal.phys2raw, decimal arithmetic); NA is a raw value.
             raw[s.name] = na_raw(s) if v is NA else int(s.phys2raw(decimal.Decimal(str(v))))
