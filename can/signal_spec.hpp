@@ -72,6 +72,12 @@ struct MessageSpec {
 // The largest signal count of any message (fixed-size arrays in the generic codec).
 inline constexpr std::size_t kMaxSignalsPerMessage = 20;
 
+// A multiplexor always occupies bits 0..3 (the low nibble of byte 0; the catalog test checks
+// it), so the send queue can tell a multiplexed message's pages apart without the catalog
+// (can/tx_queue.hpp, TxClass::periodic_paged).
+inline constexpr std::uint8_t kMultiplexorBits = 4;
+inline constexpr std::uint8_t kMultiplexorMask = (1u << kMultiplexorBits) - 1u;
+
 // The index of the message's multiplexor signal, or signals.size() when it has none.
 constexpr std::size_t multiplexor_index(const MessageSpec& m) noexcept {
   for (std::size_t i = 0; i < m.signals.size(); ++i) {

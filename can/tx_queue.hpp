@@ -19,6 +19,11 @@ namespace cgw::can {
 enum class TxClass : std::uint8_t {
   periodic,      // cyclic data: only the newest value matters
   must_deliver,  // acks and results: each one matters
+  // Cyclic data of a multiplexed message (CompassIntegrity): only the newest value of each PAGE
+  // matters, so a frame replaces a waiting one with the same ID and the same multiplexor, which
+  // the catalog keeps in bits 0..3 (kMultiplexorBits in can/signal_spec.hpp); its pages are
+  // different data, not stale copies of each other. Otherwise it is periodic.
+  periodic_paged,
 };
 
 enum class PushResult : std::uint8_t {

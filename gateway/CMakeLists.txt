@@ -41,6 +41,7 @@ target_compile_definitions(cgw_gateway_core PRIVATE CGW_VERSION="${PROJECT_VERSI
 add_library(cgw_gateway STATIC
   pipeline/field_preference.cpp
   pipeline/integrity_log_text.cpp
+  pipeline/integrity_messages.cpp
   pipeline/integrity_monitor.cpp
   pipeline/output_messages.cpp
   pipeline/rate_of_turn.cpp

@@ -170,20 +170,27 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     }
   }
 
-  void run_integrity(const serial::CompassSample& s) {
+  // The monitors' verdict on this sample goes into its outputs: a disturbed field degrades the
+  // heading published from this very sample.
+  IntegrityChanges run_integrity(const serial::CompassSample& s, CarrierOutputs& out) {
     const IntegrityChanges changes = integrity_.on_sample(s);
-    if ((changes.block_completed || changes.mount_state) && session_) {
-      run_session(MonitorEstimateChanged{monitor_candidate(integrity_.report())});
+    const IntegrityReport& report = integrity_.report();
+    if (report.reference_known && report.samples > 0) {
+      out.field_disturbed = report.disturbance.disturbed;
+      out.heading_sigma_deg = report.disturbance.heading_sigma_deg;
     }
-    if (!changes.any() || !integrity_.reference()) return;
-    for (const LogLine& l :
-         integrity_log_lines(changes, integrity_.report(), *integrity_.reference())) {
+    if ((changes.block_completed || changes.mount_state) && session_) {
+      run_session(MonitorEstimateChanged{monitor_candidate(report)});
+    }
+    if (!changes.any() || !integrity_.reference()) return changes;
+    for (const LogLine& l : integrity_log_lines(changes, report, *integrity_.reference())) {
       if (l.severity == LogSeverity::warning) {
         log_->warn("{}", l.text);
       } else {
         log_->info("{}", l.text);
       }
     }
+    return changes;
   }
 
   // --- inputs ------------------------------------------------------------------------------
@@ -192,8 +199,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     if (auto w = mode_keeper_.on_sample(kind)) write_mode(*w);
     // Attitude and field sentences from one device (HMR3000 HPR + XDR): field wins.
     if (!field_preference_.accept(kind, s.arrival)) return;
-    const CarrierOutputs out = processor_.process(s);
-    run_integrity(s);
+    CarrierOutputs out = processor_.process(s);
+    const IntegrityChanges changes = run_integrity(s, out);
     sensor_state_.on_sample(out.device_alarm);
     latest_ = out;
     // On-sample profiles send this sample's frames now; `now` is the sample's own time (one
@@ -201,6 +208,8 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     // line once they have grown.
     sample_out_.clear();
     profile_->on_sample(out, out.sample_time, sample_out_);
+    if (changes.any())
+      profile_->on_integrity(integrity_.report(), changes, out.sample_time, sample_out_);
     perform(sample_out_, out.sample_time);
     if (profile_->next_wakeup() < tx_armed_at_) arm_tx();  // a held sample, due earlier
     if (kind != SensorOutput::unknown && kind != sensor_output_) {
@@ -460,6 +469,7 @@ class GatewayApp::Impl : public std::enable_shared_from_this<Impl> {
     const serial::ReaderCounters rc = reader_->counters();
     profiles::GatewaySnapshot g;
     g.latest = &latest_;
+    g.integrity = &integrity_.report();
     g.sensor_state = sensor_state_.state();
     g.bus_state = bus_state_;
     g.calibration_file = calibration_file_state();

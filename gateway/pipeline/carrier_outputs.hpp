@@ -46,6 +46,12 @@ struct CarrierOutputs {
   bool compensated = false;    // the committed installation calibration was applied
   bool level_assumed = false;  // a field heading without tilt data: the carrier assumed level
   bool device_alarm = false;   // the device flagged its own reading unusable
+
+  // The field disturbance detector's verdict on this sample (gateway/pipeline/
+  // integrity_monitor.hpp): the heading is the measured one but degraded while disturbed, and
+  // its estimated 1-sigma (unset without a calibration that has a swing to compare with).
+  bool field_disturbed = false;
+  std::optional<double> heading_sigma_deg;
 };
 
 }  // namespace cgw::gateway

@@ -40,6 +40,7 @@ IntegrityChanges IntegrityMonitor::on_sample(const serial::CompassSample& s) noe
   if (field == nullptr) return changes;
   const calib::SensorTilt tilt = sample_tilt(s);
   const double t_s = std::chrono::duration<double>(s.arrival.time_since_epoch()).count();
+  ++report_.samples;
 
   const calib::MountMonitorStatus before = mount_->status();
   changes.block_completed = mount_->add(t_s, *field, tilt);

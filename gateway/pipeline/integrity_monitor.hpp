@@ -9,6 +9,7 @@
 // report's angles in radians (calib's) except where named _deg.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "calib/calibration_reference.hpp"
@@ -21,6 +22,7 @@ namespace cgw::gateway {
 
 struct IntegrityReport {
   bool reference_known = false;  // false: nothing below is meaningful
+  std::uint64_t samples = 0;     // field samples seen against this reference
   calib::MountMonitorStatus mount;
   calib::FieldDisturbanceStatus disturbance;
 };

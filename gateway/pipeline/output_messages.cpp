@@ -36,7 +36,8 @@ can::SensorState SensorStateTracker::state() const noexcept {
 }
 
 can::SensorState OutputMessages::truthful(can::SensorState state) noexcept {
-  const bool live = state == can::SensorState::ok || state == can::SensorState::device_alarm;
+  const bool live = state == can::SensorState::ok || state == can::SensorState::device_alarm ||
+                    state == can::SensorState::field_disturbed;
   if (!live) {
     awaiting_sample_ = true;
     stale_until_ = latest_ ? std::optional(latest_->key()) : std::nullopt;
@@ -71,7 +72,8 @@ can::CompassHeadingMsg OutputMessages::heading(can::SensorState state) noexcept 
   m.reference = latest_ ? latest_->reference : configured_reference_;
   m.compensated = latest_ && latest_->compensated;
   // A stale or disconnected sensor must not look like a live one, whatever was cached.
-  if (state != can::SensorState::ok && state != can::SensorState::device_alarm) {
+  if (state != can::SensorState::ok && state != can::SensorState::device_alarm &&
+      state != can::SensorState::field_disturbed) {
     take_fresh(can::MessageKind::compass_heading);
     return m;
   }
@@ -80,6 +82,10 @@ can::CompassHeadingMsg OutputMessages::heading(can::SensorState state) noexcept 
     m.pitch_deg = o->pitch_deg;
     m.roll_deg = o->roll_deg;
     m.level_assumed = o->level_assumed;
+    // Degraded, not missing: there is no other heading to give (docs/calibration.md).
+    if (m.sensor_state == can::SensorState::ok && o->field_disturbed) {
+      m.sensor_state = can::SensorState::field_disturbed;
+    }
   }
   return m;
 }

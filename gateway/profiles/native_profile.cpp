@@ -37,6 +37,8 @@ std::vector<TxPeriod> tx_table(const GatewayConfig& c) {
       {can::MessageKind::gateway_counters, catalog_period(can::MessageKind::gateway_counters),
        true},
       {can::MessageKind::gateway_drops, catalog_period(can::MessageKind::gateway_drops), true},
+      {can::MessageKind::compass_integrity, catalog_period(can::MessageKind::compass_integrity),
+       true},
   };
 }
 
@@ -171,14 +173,44 @@ void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Pro
       case can::MessageKind::gateway_drops:
         out.send(can::encode(drops_message(g), ids_), can::TxClass::periodic);
         break;
+      case can::MessageKind::compass_integrity:
+        if (g.integrity) send_integrity(*g.integrity, Pages{}, now, out);
+        break;
       default:
         break;
     }
   });
+  if (g.integrity) {
+    disturbed_ = g.integrity->disturbance.disturbed;
+    if (disturbed_ && now >= next_disturbance_page_) {
+      send_integrity(*g.integrity, Pages{false, false, true}, now, out);
+    }
+  }
+}
+
+void NativeProfile::on_integrity(const IntegrityReport& r, const IntegrityChanges& c,
+                                 Clock::time_point now, ProfileOutput& out) {
+  disturbed_ = r.disturbance.disturbed;
+  send_integrity(r, Pages{c.mount_state, c.disagreement, c.disturbance}, now, out);
+}
+
+void NativeProfile::send_integrity(const IntegrityReport& r, Pages pages, Clock::time_point now,
+                                   ProfileOutput& out) {
+  const IntegrityMessages m = integrity_messages(r);
+  constexpr auto cls = can::TxClass::periodic_paged;
+  if (pages.mount) out.send(can::encode(m.mount, ids_), cls);
+  if (pages.tilt) out.send(can::encode(m.tilt, ids_), cls);
+  if (pages.disturbance) {
+    out.send(can::encode(m.disturbance, ids_), cls);
+    next_disturbance_page_ =
+        now + std::chrono::milliseconds(
+                  can::message_spec(can::MessageKind::compass_integrity).fast_cycle_time_ms);
+  }
 }
 
 Clock::time_point NativeProfile::next_wakeup() const noexcept {
-  return std::min(tx_.next_deadline(), data_.next_wakeup());
+  const Clock::time_point next = std::min(tx_.next_deadline(), data_.next_wakeup());
+  return disturbed_ ? std::min(next, next_disturbance_page_) : next;
 }
 
 void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {

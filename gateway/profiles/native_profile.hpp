@@ -11,6 +11,7 @@
 #include "can/id_scheme.hpp"
 #include "gateway/config/gateway_config.hpp"
 #include "gateway/pipeline/data_tx.hpp"
+#include "gateway/pipeline/integrity_messages.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
 #include "gateway/profiles/network_profile.hpp"
@@ -28,6 +29,8 @@ class NativeProfile final : public NetworkProfile {
   void on_frame(const can::ReceivedFrame& f, Clock::time_point now, ProfileOutput& out) override;
   std::optional<std::uint16_t> answer_source(const can::ReceivedFrame& f) const noexcept override;
   void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) override;
+  void on_integrity(const IntegrityReport& r, const IntegrityChanges& c, Clock::time_point now,
+                    ProfileOutput& out) override;
   void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
   Clock::time_point next_wakeup() const noexcept override;
   void on_ack(const SendAck& a, ProfileOutput& out) override;
@@ -39,6 +42,14 @@ class NativeProfile final : public NetworkProfile {
 
  private:
   void send_health(const GatewaySnapshot& g, ProfileOutput& out);
+  // CompassIntegrity pages; the Disturbance page also sets its fast-cycle deadline.
+  struct Pages {
+    bool mount = true;
+    bool tilt = true;
+    bool disturbance = true;
+  };
+  void send_integrity(const IntegrityReport& r, Pages pages, Clock::time_point now,
+                      ProfileOutput& out);
   // CompassHeading, CompassField or CompassFieldRaw, fresh or not-available.
   void send_data(can::MessageKind k, can::SensorState state, ProfileOutput& out);
 
@@ -47,6 +58,9 @@ class NativeProfile final : public NetworkProfile {
   BasicDataTx<can::MessageKind> data_;
   OutputMessages outputs_;
   HealthCounts health_;
+  // While disturbed the Disturbance page goes out at the catalog's fast cycle.
+  bool disturbed_ = false;
+  Clock::time_point next_disturbance_page_{};
   // 29-bit: the sender of the command the session answers next. The session answers each
   // command at once (one event in, one SendAck out, in order), so the last sender is the one.
   std::uint8_t reply_to_ = can::kDefaultToolAddress;

@@ -30,6 +30,7 @@
 #include "gateway/calibration/calibration_session_actions.hpp"
 #include "gateway/calibration/calibration_session_events.hpp"
 #include "gateway/pipeline/carrier_outputs.hpp"
+#include "gateway/pipeline/integrity_monitor.hpp"
 
 namespace cgw::gateway::profiles {
 
@@ -61,6 +62,8 @@ struct GatewaySnapshot {
   // (SO_RXQ_OVFL), or the sender exceeded its command budget (gateway/profiles/command_budget.hpp).
   std::uint64_t can_rx_dropped_kernel = 0;
   std::uint64_t commands_dropped_budget = 0;
+  // The integrity monitors' latest report (mount monitor, field disturbance detector).
+  const IntegrityReport* integrity = nullptr;
 };
 
 // Who sent a frame that asks the gateway for an answer (a command, a request): the key of the
@@ -130,6 +133,11 @@ class NetworkProfile {
 
   // Every new pipeline output as it is produced (SIDs, the rate of turn), `now` = its time.
   virtual void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) = 0;
+
+  // The integrity report changed state (mount verdict, disagreement, disturbance flag): the
+  // profiles that publish it do so at once, not only at their next period.
+  virtual void on_integrity(const IntegrityReport&, const IntegrityChanges&, Clock::time_point,
+                            ProfileOutput&) {}
 
   // Time passes: periodic data and network-management timers. Call at next_wakeup().
   virtual void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) = 0;

@@ -20,7 +20,8 @@ inline Clock::duration period_of(double hz) noexcept {
 
 // A stale or disconnected compass must not look live, whatever was cached.
 constexpr bool sensor_live(can::SensorState s) noexcept {
-  return s == can::SensorState::ok || s == can::SensorState::device_alarm;
+  return s == can::SensorState::ok || s == can::SensorState::device_alarm ||
+         s == can::SensorState::field_disturbed;
 }
 
 // GatewayHealth carries counts per period: it keeps the cumulative values of the previous one.
@@ -31,6 +32,11 @@ class HealthCounts {
     can::GatewayHealthMsg m;
     m.uptime_s = static_cast<std::uint32_t>(g.uptime.count());
     m.sensor_state = g.sensor_state;
+    // As in CompassHeading: a live compass whose latest field is disturbed.
+    if (m.sensor_state == can::SensorState::ok && g.latest && *g.latest &&
+        (*g.latest)->field_disturbed) {
+      m.sensor_state = can::SensorState::field_disturbed;
+    }
     m.bus_state = g.bus_state;
     m.serial_lines_accepted = delta(g.serial_lines_accepted, lines_accepted_);
     m.serial_lines_rejected = delta(g.serial_lines_rejected, lines_rejected_);

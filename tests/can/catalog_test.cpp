@@ -122,6 +122,8 @@ TEST(MessageCatalog, MultiplexedMessagesAreWellFormed) {
     for (const SignalSpec& s : m.signals) {
       if (s.multiplexor) {
         ++muxes;
+        EXPECT_EQ(s.start_bit, 0) << m.name << "." << s.name << " (kMultiplexorBits)";
+        EXPECT_EQ(s.length, kMultiplexorBits) << m.name << "." << s.name;
         EXPECT_LT(s.page, 0) << m.name << "." << s.name;
         EXPECT_NE(s.value_name, nullptr) << m.name << "." << s.name;
       }

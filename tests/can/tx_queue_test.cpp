@@ -24,6 +24,23 @@ TEST(TxQueue, PeriodicFrameReplacesItsStalePredecessorInPlace) {
   EXPECT_EQ(q.counters().replaced, 2u);
 }
 
+// A multiplexed message's pages (multiplexor in bits 0..3 of byte 0) are different data: a
+// page replaces only its own stale predecessor, whatever its other bits say.
+TEST(TxQueue, PagedFramesReplaceOnlyTheirOwnPage) {
+  TxQueue q(8);
+  EXPECT_EQ(q.push(frame(0x5A0, 0x20), TxClass::periodic_paged), PushResult::queued);  // page 0
+  EXPECT_EQ(q.push(frame(0x5A0, 0x01), TxClass::periodic_paged), PushResult::queued);  // page 1
+  EXPECT_EQ(q.push(frame(0x5A0, 0x02), TxClass::periodic_paged), PushResult::queued);  // page 2
+  EXPECT_EQ(q.push(frame(0x5A0, 0xF2), TxClass::periodic_paged), PushResult::replaced);
+  EXPECT_EQ(q.push(frame(0x5A0, 0x10), TxClass::periodic_paged), PushResult::replaced);
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_EQ(q.front().frame.data[0], 0x10);  // page 0, the latest value, in its place
+  // Nor does a plain periodic frame of the same ID replace a page (or the reverse).
+  EXPECT_EQ(q.push(frame(0x5A0, 0x00), TxClass::periodic), PushResult::queued);
+  EXPECT_EQ(q.size(), 4u);
+  EXPECT_EQ(q.counters().replaced, 2u);
+}
+
 TEST(TxQueue, MustDeliverFramesAreNeverMerged) {
   TxQueue q(8);
   q.push(frame(0x540, 1), TxClass::must_deliver);
