@@ -352,3 +352,177 @@ TEST(NativeProfile, CountersThatCountAreCumulativeEverySecond) {
 }
 
 }  // namespace
+
+// ---- CompassIntegrity (issue 15) ----------------------------------------------------------------
+
+struct IntegrityFrames {
+  std::vector<cgw::can::CompassIntegrityMountMsg> mount;
+  std::vector<cgw::can::CompassIntegrityTiltMsg> tilt;
+  std::vector<cgw::can::CompassIntegrityDisturbanceMsg> disturbance;
+};
+
+IntegrityFrames integrity_frames(const ProfileOutput& out, const cgw::can::IdScheme& ids) {
+  IntegrityFrames v;
+  for (const auto& f : out.frames) {
+    const bool paged = f.cls == cgw::can::TxClass::periodic_paged;
+    if (auto m = cgw::can::decode<cgw::can::CompassIntegrityMountMsg>(f.frame, ids)) {
+      EXPECT_TRUE(paged);
+      v.mount.push_back(*m);
+    }
+    if (auto m = cgw::can::decode<cgw::can::CompassIntegrityTiltMsg>(f.frame, ids)) {
+      EXPECT_TRUE(paged);
+      v.tilt.push_back(*m);
+    }
+    if (auto m = cgw::can::decode<cgw::can::CompassIntegrityDisturbanceMsg>(f.frame, ids)) {
+      EXPECT_TRUE(paged);
+      v.disturbance.push_back(*m);
+    }
+  }
+  return v;
+}
+
+cgw::gateway::IntegrityReport shifted_report() {
+  cgw::gateway::IntegrityReport r;
+  r.reference_known = true;
+  r.samples = 5000;
+  r.mount.state = cgw::calib::MountState::shift_suspected;
+  r.mount.magnetic =
+      cgw::calib::MountEstimate{.misalignment = {.alpha_rad = 2.61 / 57.29577951308232,
+                                                 .beta_rad = -0.68 / 57.29577951308232},
+                                .sigma_alpha_rad = 0.14 / 57.29577951308232,
+                                .sigma_beta_rad = 0.12 / 57.29577951308232,
+                                .blocks = 9};
+  r.mount.window_turning_deg = 3270.4;
+  r.disturbance.heading_sigma_deg = 0.95;
+  r.disturbance.disturbances = 2;
+  return r;
+}
+
+TEST(NativeProfile, CompassIntegrityEverySecondAllPagesInDegrees) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest;
+  const cgw::gateway::IntegrityReport r = shifted_report();
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.integrity = &r;
+  ProfileOutput early;
+  p.on_tick(g, t0 + 500ms, early);
+  EXPECT_TRUE(integrity_frames(early, p.ids()).mount.empty()) << "not due before 1 s";
+  ProfileOutput out;
+  p.on_tick(g, t0 + 1s, out);
+  const IntegrityFrames f = integrity_frames(out, p.ids());
+  ASSERT_EQ(f.mount.size(), 1u);
+  ASSERT_EQ(f.tilt.size(), 1u);
+  ASSERT_EQ(f.disturbance.size(), 1u);
+  EXPECT_EQ(f.mount[0].state, cgw::can::MountState::shift_suspected);
+  EXPECT_NEAR(*f.mount[0].alpha_deg, 2.61, 0.006);
+  EXPECT_NEAR(*f.mount[0].beta_deg, -0.68, 0.006);
+  EXPECT_NEAR(*f.mount[0].sigma_alpha_deg, 0.14, 0.006);
+  EXPECT_NEAR(*f.mount[0].window_turning_deg, 3270.0, 0.6);
+  EXPECT_FALSE(f.tilt[0].alpha_deg) << "no tilt estimate: not available";
+  EXPECT_FALSE(f.disturbance[0].disturbed);
+  EXPECT_NEAR(*f.disturbance[0].heading_sigma_deg, 0.95, 0.03);
+  EXPECT_EQ(f.disturbance[0].disturbances, 2u);
+}
+
+TEST(NativeProfile, CompassIntegrityWithoutAReferenceSaysNoReference) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest;
+  const cgw::gateway::IntegrityReport r;  // no calibration with a swing
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.integrity = &r;
+  ProfileOutput out;
+  p.on_tick(g, t0 + 1s, out);
+  const IntegrityFrames f = integrity_frames(out, p.ids());
+  ASSERT_EQ(f.mount.size(), 1u);
+  EXPECT_EQ(f.mount[0].state, cgw::can::MountState::no_reference);
+  EXPECT_FALSE(f.mount[0].alpha_deg);
+  EXPECT_FALSE(f.mount[0].window_turning_deg);
+  ASSERT_EQ(f.disturbance.size(), 1u);
+  EXPECT_FALSE(f.disturbance[0].heading_sigma_deg);
+}
+
+// A change of state goes out at once (only the pages it concerns); while disturbed the
+// Disturbance page follows every 200 ms, and stops when the flag clears.
+TEST(NativeProfile, IntegrityChangesGoOutAtOnceAndADisturbanceAtTheFastCycle) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  std::optional<cgw::gateway::CarrierOutputs> latest;
+  cgw::gateway::IntegrityReport r = shifted_report();
+  r.disturbance.disturbed = true;
+  r.disturbance.magnitude_deviation = 4.9;
+  r.disturbance.inclination_deviation_deg = -2.1;
+  r.disturbance.heading_sigma_deg = 14.2;
+  r.disturbance.disturbances = 3;
+  ProfileOutput now;
+  p.on_integrity(r, cgw::gateway::IntegrityChanges{.disturbance = true}, t0 + 120ms, now);
+  IntegrityFrames f = integrity_frames(now, p.ids());
+  EXPECT_TRUE(f.mount.empty());
+  EXPECT_TRUE(f.tilt.empty());
+  ASSERT_EQ(f.disturbance.size(), 1u);
+  EXPECT_TRUE(f.disturbance[0].disturbed);
+  EXPECT_NEAR(*f.disturbance[0].magnitude_deviation_uT, 4.9, 0.03);
+  EXPECT_NEAR(*f.disturbance[0].inclination_deviation_deg, -2.1, 0.03);
+  EXPECT_NEAR(*f.disturbance[0].heading_sigma_deg, 14.2, 0.03);
+
+  EXPECT_LE(p.next_wakeup(), t0 + 320ms) << "the fast cycle wakes the profile";
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.integrity = &r;
+  ProfileOutput fast;
+  p.on_tick(g, t0 + 320ms, fast);
+  f = integrity_frames(fast, p.ids());
+  EXPECT_TRUE(f.mount.empty());
+  EXPECT_EQ(f.disturbance.size(), 1u);
+
+  r.disturbance.disturbed = false;
+  ProfileOutput cleared;
+  p.on_integrity(r, cgw::gateway::IntegrityChanges{.disturbance = true}, t0 + 400ms, cleared);
+  f = integrity_frames(cleared, p.ids());
+  ASSERT_EQ(f.disturbance.size(), 1u);
+  EXPECT_FALSE(f.disturbance[0].disturbed);
+  ProfileOutput later;
+  p.on_tick(g, t0 + 600ms, later);
+  EXPECT_TRUE(integrity_frames(later, p.ids()).disturbance.empty()) << "no fast cycle when clear";
+
+  ProfileOutput shift;
+  p.on_integrity(r, cgw::gateway::IntegrityChanges{.mount_state = true}, t0 + 700ms, shift);
+  f = integrity_frames(shift, p.ids());
+  ASSERT_EQ(f.mount.size(), 1u);
+  EXPECT_TRUE(f.disturbance.empty());
+}
+
+// A disturbed sample's heading is sent, marked FieldDisturbed (degraded, not missing), and
+// GatewayHealth says the same.
+TEST(NativeProfile, ADisturbedSampleSendsItsHeadingAsFieldDisturbed) {
+  GatewayConfig c;
+  NativeProfile p(c, t0);
+  cgw::gateway::CarrierOutputs o = on_sample::sample_at(t0 + 37ms, 211.5);
+  o.field_disturbed = true;
+  o.heading_sigma_deg = 14.2;
+  ProfileOutput out;
+  p.on_sample(o, t0 + 37ms, out);
+  const auto h = on_sample::headings(out, p.ids());
+  ASSERT_EQ(h.size(), 1u);
+  ASSERT_TRUE(h[0].heading_deg);
+  EXPECT_NEAR(*h[0].heading_deg, 211.5, 0.01);
+  EXPECT_EQ(h[0].sensor_state, cgw::can::SensorState::field_disturbed);
+
+  std::optional<cgw::gateway::CarrierOutputs> latest = o;
+  GatewaySnapshot g;
+  g.latest = &latest;
+  g.sensor_state = cgw::can::SensorState::ok;
+  ProfileOutput tick;
+  p.on_tick(g, t0 + 1s, tick);
+  bool health_seen = false;
+  for (const auto& f : tick.frames) {
+    if (auto m = cgw::can::decode<cgw::can::GatewayHealthMsg>(f.frame, p.ids())) {
+      EXPECT_EQ(m->sensor_state, cgw::can::SensorState::field_disturbed);
+      health_seen = true;
+    }
+  }
+  EXPECT_TRUE(health_seen);
+}
