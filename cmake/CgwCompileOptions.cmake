@@ -23,6 +23,22 @@ target_compile_options(cgw_warnings INTERFACE
 target_compile_options(cgw_warnings INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_GREATER_EQUAL:$<CXX_COMPILER_VERSION>,12>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>,$<CONFIG:Release>>:-Wno-restrict>)
 
+# Hardening as Debian's dpkg-buildflags gives it (hardening=+all on amd64/arm64): stack protector,
+# _FORTIFY_SOURCE=2 (needs optimization, so not in Debug), full RELRO with immediate binding
+# (-z now; PIE and -z relro are already Debian's g++/ld defaults). tools/package turns it on, so
+# the shipped binaries carry it; off by default so that development and CI trees keep their
+# compiler cache (the flags change every object). Not with sanitizers (FORTIFY's checked
+# functions hide accesses from ASan).
+option(CGW_HARDENING "Build with Debian's hardening flags (stack protector, FORTIFY, -z now)" OFF)
+if(CGW_HARDENING)
+  if(CGW_SANITIZE AND NOT CGW_SANITIZE STREQUAL "OFF")
+    message(FATAL_ERROR "CGW_HARDENING and CGW_SANITIZE exclude each other")
+  endif()
+  add_compile_options(-fstack-protector-strong -Wformat -Werror=format-security
+                      $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
+  add_link_options(-Wl,-z,relro -Wl,-z,now)
+endif()
+
 # Sanitizers apply to everything built in the tree (libraries, tools and tests alike), since a
 # sanitized test linking an unsanitized library would miss the library's bugs.
 string(TOLOWER "${CGW_SANITIZE}" _cgw_san)
