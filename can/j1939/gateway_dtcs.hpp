@@ -21,8 +21,12 @@ enum class Fault : std::uint8_t {
   no_calibration,        // SPN 520195 FMI 13: uncompensated, or the calibration is stale
   calibration_poor,      // SPN 520195 FMI 2: the active calibration is of Poor quality
   can_tx_dropping,       // SPN 520196 FMI 9: CAN frames were dropped in the last second
+  // The integrity monitors (gateway/pipeline/integrity_messages.hpp, IntegrityConditions):
+  mount_shift_suspected,  // SPN 520197 FMI 13: the mount moved since the calibration
+  estimates_disagree,     // SPN 520197 FMI 2: magnetic and tilt estimates of the mount differ
+  field_disturbed,        // SPN 520198 FMI 2: the field deviates from the calibrated one
 };
-inline constexpr std::size_t kFaultCount = 8;
+inline constexpr std::size_t kFaultCount = 11;
 
 struct FaultCode {
   std::uint32_t spn;
@@ -49,6 +53,12 @@ constexpr FaultCode fault_code(Fault f) noexcept {
       return {520195, 2, "calibration of poor quality"};
     case Fault::can_tx_dropping:
       return {520196, 9, "CAN transmission dropping frames"};
+    case Fault::mount_shift_suspected:
+      return {520197, 13, "mount shift suspected: the calibration no longer fits"};
+    case Fault::estimates_disagree:
+      return {520197, 2, "magnetic and tilt estimates of the mount disagree"};
+    case Fault::field_disturbed:
+      return {520198, 2, "magnetic field disturbed: heading degraded"};
   }
   return {0, 0, ""};
 }

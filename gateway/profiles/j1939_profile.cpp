@@ -6,6 +6,7 @@
 #include <string>
 
 #include "can/j1939/diagnostics.hpp"
+#include "can/j1939/j1939_catalog.hpp"
 #include "can/j1939/native_payloads.hpp"
 #include "can/j1939/standard_pgns.hpp"
 #include "can/netmgmt/constants.hpp"
@@ -31,6 +32,20 @@ constexpr std::uint32_t u(auto pgn) {
   return static_cast<std::uint32_t>(pgn);
 }
 
+constexpr const j::J1939MessageSpec& kIntegritySpec =
+    j::j1939_message_spec(j::J1939MessageKind::compass_integrity);
+
+// A passing truck or a steel bridge disturbs the field for seconds: a warning lamp that blinks
+// with the traffic would teach the driver to ignore it. That DTC is listed (and the heading
+// marked FieldDisturbed, with its 1-sigma) without lighting the lamp; every other DTC lights it.
+constexpr bool lights_amber(Fault f) noexcept {
+  return f != Fault::field_disturbed;
+}
+
+void set(DtcTracker::Conditions& c, Fault f, bool holds) noexcept {
+  c[static_cast<std::size_t>(f)] = holds;
+}
+
 // The PGNs computed from each sample (tx_mode; J1939's default is the fixed schedule). Nominal
 // periods: J1939-71's 100 ms for 65256 and 61459, the native cycle times for the others.
 std::vector<DataTxEntry<std::uint32_t>> data_table(const GatewayConfig& c) {
@@ -54,6 +69,7 @@ std::vector<BasicTxPeriod<std::uint32_t>> tx_table(const GatewayConfig& c) {
       {0xFF48, std::chrono::seconds(1), true},
       {0xFF49, std::chrono::seconds(1), true},
       {65226, std::chrono::seconds(1), true},  // DM1: once a second, J1939-73
+      {u(kIntegritySpec.pgn), std::chrono::milliseconds(kIntegritySpec.cycle_time_ms), true},
   };
 }
 
@@ -84,7 +100,8 @@ J1939Profile::J1939Profile(const GatewayConfig& config, const ProfileContext& co
           .accept_commanded_address = config.j1939.accept_commanded_address}),
       tx_(tx_table(config), start),
       data_(tx_mode_of(config), data_table(config), start),
-      outputs_(config.output.heading_reference) {}
+      outputs_(config.output.heading_reference),
+      disturbance_pages_(std::chrono::milliseconds(kIntegritySpec.fast_cycle_time_ms)) {}
 
 std::vector<std::uint32_t> J1939Profile::j1939_receive_pgns() const {
   return {kPgnRequest, kPgnAddressClaim, kPgnProprietaryA, kPgnCommandedAddress,
@@ -173,9 +190,9 @@ void J1939Profile::on_request(std::uint32_t pgn, std::uint8_t requester, std::ui
     run_claimer(nm::RequestForAddressClaim{destination}, now, out);
     return;
   }
-  static constexpr std::array<std::uint32_t, 13> kRequestable{
+  static constexpr std::array<std::uint32_t, 14> kRequestable{
       kPgnAddressClaim, 61459,  0xFF40, 0xFF41, 0xFF42, 0xFF45, 0xFF46,
-      0xFF47,           0xFF48, 0xFF49, 65226,  65227,  65256};
+      0xFF47,           0xFF48, 0xFF49, 0xFF4A, 65226,  65227,  65256};
   const nm::RequestDecision d =
       nm::decide_request(pgn, destination, claimer_.address(), kRequestable);
   if (std::holds_alternative<nm::Ignore>(d)) return;
@@ -210,39 +227,66 @@ void J1939Profile::on_sample(const CarrierOutputs& o, Clock::time_point now, Pro
 }
 
 void J1939Profile::update_faults(const GatewaySnapshot& g, ProfileOutput& out) {
-  DtcTracker::Conditions c{};
-  c[static_cast<std::size_t>(Fault::compass_disconnected)] =
-      g.sensor_state == can::SensorState::disconnected;
-  c[static_cast<std::size_t>(Fault::compass_no_data)] = g.sensor_state == can::SensorState::no_data;
-  c[static_cast<std::size_t>(Fault::compass_fault)] =
-      g.sensor_state == can::SensorState::device_alarm;
-  c[static_cast<std::size_t>(Fault::calibration_file_bad)] =
-      g.calibration_file == can::CalibrationFileState::corrupt;
-  c[static_cast<std::size_t>(Fault::calibration_other)] =
-      g.calibration_file == can::CalibrationFileState::other_sensor;
+  DtcTracker::Conditions& c = conditions_;
+  set(c, Fault::compass_disconnected, g.sensor_state == can::SensorState::disconnected);
+  set(c, Fault::compass_no_data, g.sensor_state == can::SensorState::no_data);
+  set(c, Fault::compass_fault, g.sensor_state == can::SensorState::device_alarm);
+  set(c, Fault::calibration_file_bad, g.calibration_file == can::CalibrationFileState::corrupt);
+  set(c, Fault::calibration_other, g.calibration_file == can::CalibrationFileState::other_sensor);
   const bool stale = stale_days_ > 0 && g.calibration_age &&
                      *g.calibration_age > std::chrono::hours(24) * stale_days_;
-  c[static_cast<std::size_t>(Fault::no_calibration)] = !g.calibration_active || stale;
-  c[static_cast<std::size_t>(Fault::calibration_poor)] = g.calibration_active && g.calibration_poor;
+  set(c, Fault::no_calibration, !g.calibration_active || stale);
+  set(c, Fault::calibration_poor, g.calibration_active && g.calibration_poor);
   // Dropping: frames were lost since the previous check (a one-second window).
-  c[static_cast<std::size_t>(Fault::can_tx_dropping)] =
-      dropped_seen_valid_ && g.can_frames_dropped > frames_dropped_seen_;
+  set(c, Fault::can_tx_dropping,
+      dropped_seen_valid_ && g.can_frames_dropped > frames_dropped_seen_);
   frames_dropped_seen_ = g.can_frames_dropped;
   dropped_seen_valid_ = true;
-  if (dtcs_.update(c)) {
-    std::string line = "j1939: active DTCs now:";
-    bool any = false;
-    for (std::size_t i = 0; i < kFaultCount; ++i) {
-      const Fault f = static_cast<Fault>(i);
-      if (!dtcs_.active(f)) continue;
-      const FaultCode fc = fault_code(f);
-      line += " " + std::to_string(fc.spn) + "/" + std::to_string(fc.fmi) + " (" +
-              std::string(fc.text) + ")";
-      any = true;
-    }
-    if (!any) line += " none";
-    out.log_info.push_back(line);
+  update_dtcs(g.integrity ? integrity_conditions(*g.integrity) : IntegrityConditions{}, out);
+}
+
+bool J1939Profile::update_dtcs(const IntegrityConditions& ic, ProfileOutput& out) {
+  DtcTracker::Conditions& c = conditions_;
+  set(c, Fault::mount_shift_suspected, ic.mount_shift_suspected);
+  set(c, Fault::estimates_disagree, ic.estimates_disagree);
+  set(c, Fault::field_disturbed, ic.field_disturbed);
+  if (!dtcs_.update(c)) return false;
+  std::string line = "j1939: active DTCs now:";
+  bool any = false;
+  for (std::size_t i = 0; i < kFaultCount; ++i) {
+    const Fault f = static_cast<Fault>(i);
+    if (!dtcs_.active(f)) continue;
+    const FaultCode fc = fault_code(f);
+    line += " " + std::to_string(fc.spn) + "/" + std::to_string(fc.fmi) + " (" +
+            std::string(fc.text) + ")";
+    any = true;
   }
+  if (!any) line += " none";
+  out.log_info.push_back(line);
+  return true;
+}
+
+void J1939Profile::on_integrity(const IntegrityReport& r, const IntegrityChanges& c,
+                                Clock::time_point now, ProfileOutput& out) {
+  if (!claimer_.may_send_data()) return;  // the next periodic check after the claim has it
+  send_integrity(r, IntegrityPages::changed(c), now, out);
+  if (!update_dtcs(integrity_conditions(r), out)) return;
+  if (change_dm1_at_ && now - *change_dm1_at_ < std::chrono::seconds(1)) return;
+  change_dm1_at_ = now;
+  send_dm(false, u(Pgn::dm1), j::kGlobalAddress, out);
+}
+
+void J1939Profile::send_integrity(const IntegrityReport& r, IntegrityPages pages,
+                                  Clock::time_point now, ProfileOutput& out) {
+  const IntegrityMessages m = integrity_messages(r);
+  const std::uint32_t pgn = u(kIntegritySpec.pgn);
+  const std::uint8_t prio = kIntegritySpec.priority;
+  if (pages.mount) send(pgn, prio, j::kGlobalAddress, j::native_payload(m.mount), out);
+  if (pages.tilt) send(pgn, prio, j::kGlobalAddress, j::native_payload(m.tilt), out);
+  if (pages.disturbance) {
+    send(pgn, prio, j::kGlobalAddress, j::native_payload(m.disturbance), out);
+  }
+  disturbance_pages_.sent(r, pages, now);
 }
 
 void J1939Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) {
@@ -257,6 +301,9 @@ void J1939Profile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Prof
   tx_.for_each_due(now, [&](std::uint32_t pgn) {
     if (may_send) send_pgn(pgn, g, j::kGlobalAddress, now, out);
   });
+  if (may_send && g.integrity && disturbance_pages_.due(*g.integrity, now)) {
+    send_integrity(*g.integrity, IntegrityPages::disturbance_only(), now, out);
+  }
 }
 
 void J1939Profile::send(std::uint32_t pgn, std::uint8_t priority, std::uint8_t destination,
@@ -273,17 +320,17 @@ void J1939Profile::send(std::uint32_t pgn, std::uint8_t priority, std::uint8_t d
 void J1939Profile::send_dm(bool previously_active, std::uint32_t pgn, std::uint8_t to,
                            ProfileOutput& out) {
   j::DiagnosticMessage dm;
-  bool any_active = false;
+  bool amber = false;
   for (std::size_t i = 0; i < kFaultCount; ++i) {
     const Fault f = static_cast<Fault>(i);
     const bool listed = previously_active ? dtcs_.previously_active(f) : dtcs_.active(f);
     if (!listed) continue;
-    any_active = true;
+    amber = amber || lights_amber(f);
     const FaultCode fc = fault_code(f);
     dm.add(j::Dtc{fc.spn, fc.fmi, dtcs_.occurrences(f)});
   }
-  // DM1: the amber warning lamp while anything is active; DM2 reports lamps as off.
-  dm.lamps.amber_warning = (!previously_active && any_active) ? j::Lamp::on : j::Lamp::off;
+  // DM1: the amber warning lamp while a DTC that lights it is active; DM2 reports lamps as off.
+  dm.lamps.amber_warning = (!previously_active && amber) ? j::Lamp::on : j::Lamp::off;
   std::array<std::uint8_t, j::kMaxDmBytes> buf{};
   const std::size_t n = j::encode_dm(dm, buf);
   send(pgn, 6, to, std::span<const std::uint8_t>(buf.data(), n), out);
@@ -360,6 +407,12 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
     case u(Pgn::dm2):
       send_dm(true, pgn, to, out);
       return;
+    case u(Pgn::compass_integrity): {
+      // Without a report (no monitor yet) the pages say NoReference, every value not available.
+      const IntegrityReport none;
+      send_integrity(g.integrity ? *g.integrity : none, IntegrityPages{}, now, out);
+      return;
+    }
     case u(Pgn::calibration_status):
       if (last_status_) on_status(*last_status_, out);
       return;
@@ -372,7 +425,8 @@ void J1939Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std::ui
 }
 
 Clock::time_point J1939Profile::next_wakeup() const noexcept {
-  const Clock::time_point t = std::min(tx_.next_deadline(), data_.next_wakeup());
+  Clock::time_point t = std::min(tx_.next_deadline(), data_.next_wakeup());
+  if (const auto d = disturbance_pages_.next_wakeup(); d && *d < t) t = *d;
   const auto c = claimer_.next_wakeup();
   return c && *c < t ? *c : t;
 }

@@ -10,7 +10,11 @@
 //   65227 DM2        on request     previously active DTCs with their occurrence counts
 //   0xFF40.. (PropB) the native messages (CompassHeading, CompassField, CompassFieldRaw,
 //                    CalibrationStatus, CalibrationResult, GatewayHealth, GatewayCounters,
-//                    GatewayDrops) in their native layout
+//                    GatewayDrops, CompassIntegrity) in their native layout; CompassIntegrity's
+//                    three pages every second, a page at once when its state changes, the
+//                    Disturbance page every 200 ms while the field is disturbed
+//   DTCs also for the integrity conditions (mount shift, estimates disagree, field disturbed):
+//                    evaluated with every DM1 and at once when the monitors change state
 //   61184 (PropA)    GatewayCommand in (from any source address, to us), GatewayCommandAck out
 //                    (to the sender): Proprietary B cannot be addressed, Proprietary A can
 //   60928, 59904, 59392, 65240 (when allowed): network management
@@ -27,10 +31,12 @@
 #include "can/netmgmt/address_claimer.hpp"
 #include "gateway/config/gateway_config.hpp"
 #include "gateway/pipeline/data_tx.hpp"
+#include "gateway/pipeline/integrity_messages.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/rate_of_turn.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
 #include "gateway/profiles/dtc_tracker.hpp"
+#include "gateway/profiles/integrity_pages.hpp"
 #include "gateway/profiles/make_profile.hpp"
 #include "gateway/profiles/network_profile.hpp"
 #include "gateway/profiles/profile_support.hpp"
@@ -56,6 +62,8 @@ class J1939Profile final : public NetworkProfile {
   void on_j1939(const can::j1939::J1939Message& m, Clock::time_point now,
                 ProfileOutput& out) override;
   void on_sample(const CarrierOutputs& o, Clock::time_point now, ProfileOutput& out) override;
+  void on_integrity(const IntegrityReport& r, const IntegrityChanges& c, Clock::time_point now,
+                    ProfileOutput& out) override;
   void on_tick(const GatewaySnapshot& g, Clock::time_point now, ProfileOutput& out) override;
   Clock::time_point next_wakeup() const noexcept override;
   void on_ack(const SendAck& a, ProfileOutput& out) override;
@@ -80,6 +88,7 @@ class J1939Profile final : public NetworkProfile {
     gateway_health = 0xFF47,
     gateway_counters = 0xFF48,
     gateway_drops = 0xFF49,
+    compass_integrity = 0xFF4A,
   };
 
   void run_claimer(const can::netmgmt::ClaimEvent& e, Clock::time_point now, ProfileOutput& out);
@@ -90,7 +99,13 @@ class J1939Profile final : public NetworkProfile {
   void send(std::uint32_t pgn, std::uint8_t priority, std::uint8_t destination,
             std::span<const std::uint8_t> payload, ProfileOutput& out) const;
   void send_dm(bool previously_active, std::uint32_t pgn, std::uint8_t to, ProfileOutput& out);
+  void send_integrity(const IntegrityReport& r, IntegrityPages pages, Clock::time_point now,
+                      ProfileOutput& out);
+  // The fault conditions of the snapshot into conditions_, then the DTCs.
   void update_faults(const GatewaySnapshot& g, ProfileOutput& out);
+  // The DTCs from conditions_ with the integrity conditions `ic`; true when the active set
+  // changed (logged).
+  bool update_dtcs(const IntegrityConditions& ic, ProfileOutput& out);
 
   std::uint64_t name_;
   std::uint32_t stale_days_;
@@ -101,6 +116,12 @@ class J1939Profile final : public NetworkProfile {
   OutputMessages outputs_;
   RateOfTurn pitch_rate_;
   DtcTracker dtcs_;
+  // The conditions of the last check: on_integrity changes only the integrity ones.
+  DtcTracker::Conditions conditions_{};
+  // The last DM1 sent because the active set changed between two periodic ones (at most one a
+  // second, as J1939-73 recommends for intermittent faults; the periodic DM1 carries the rest).
+  std::optional<Clock::time_point> change_dm1_at_;
+  DisturbancePageCycle disturbance_pages_;
   std::uint64_t frames_dropped_seen_ = 0;
   bool dropped_seen_valid_ = false;
   HealthCounts health_;
