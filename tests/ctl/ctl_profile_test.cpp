@@ -4,6 +4,8 @@
 // verdict of `status` per profile.
 #include "tools/compass-ctl/ctl_profile.hpp"
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -207,6 +209,87 @@ TEST(J1939CtlProfile, CommandFrameAndAckAddressedToThisToolOnly) {
   EXPECT_FALSE(p->ack_in(frame_from("18EFF981#060100FFFFFFFFFF"), 249));
   p->set_gateway(0x81);
   EXPECT_TRUE(p->ack_in(frame_from("18EFF981#060100FFFFFFFFFF"), 249));
+}
+
+// Issue 15: the CompassIntegrity pages on 0xFF4A fill the view page by page, and the integrity
+// DTCs of DM1 read in words.
+TEST(J1939CtlProfile, IntegrityPagesFillTheViewAndItsDtcsReadInWords) {
+  const auto p = make_j1939_profile(128, 2046);
+  GatewayView v;
+  can::CompassIntegrityMountMsg mount;
+  mount.state = can::MountState::shift_suspected;
+  mount.alpha_deg = 2.61;
+  mount.window_turning_deg = 2880.0;
+  can::CompassIntegrityTiltMsg tilt;
+  tilt.alpha_deg = 1.1;
+  tilt.estimates_disagree = true;
+  can::CompassIntegrityDisturbanceMsg dist;
+  dist.disturbed = true;
+  dist.heading_sigma_deg = 14.2;
+  dist.disturbances = 3;
+  const can::j1939::J1939Id id{6, can::j1939::kPgnCompassIntegrity, 128, 255};
+  EXPECT_EQ(p->fold(can::j1939::make_frame(id, can::j1939::native_payload(mount)), v, 1.0),
+            can::MessageKind::compass_integrity);
+  p->fold(can::j1939::make_frame(id, can::j1939::native_payload(tilt)), v, 1.1);
+  p->fold(can::j1939::make_frame(id, can::j1939::native_payload(dist)), v, 1.2);
+  ASSERT_TRUE(v.integrity_mount);
+  EXPECT_EQ(v.integrity_mount->state, can::MountState::shift_suspected);
+  EXPECT_NEAR(*v.integrity_mount->alpha_deg, 2.61, 0.01);
+  ASSERT_TRUE(v.integrity_tilt);
+  EXPECT_TRUE(v.integrity_tilt->estimates_disagree);
+  ASSERT_TRUE(v.integrity_disturbance);
+  EXPECT_TRUE(v.integrity_disturbance->disturbed);
+  EXPECT_EQ(v.integrity_disturbance->disturbances, 3u);
+  EXPECT_EQ(v.of(can::MessageKind::compass_integrity).count, 3u);
+  EXPECT_EQ(v.by_name.at("CompassIntegrity").count, 3u);
+  // Another node's page changes nothing.
+  GatewayView other;
+  p->fold(can::j1939::make_frame({6, can::j1939::kPgnCompassIntegrity, 0x81, 255},
+                                 can::j1939::native_payload(mount)),
+          other, 1.3);
+  EXPECT_FALSE(other.integrity_mount);
+
+  // DM1 with the three integrity DTCs (amber lamp on, BAM-sized: folded as one payload here).
+  can::j1939::DiagnosticMessage dm;
+  dm.lamps.amber_warning = can::j1939::Lamp::on;
+  dm.add({520197, 13, 1});
+  dm.add({520197, 2, 1});
+  dm.add({520198, 2, 4});
+  std::array<std::uint8_t, can::j1939::kMaxDmBytes> buf{};
+  const std::size_t n = can::j1939::encode_dm(dm, buf);
+  ASSERT_GT(n, 8u);
+  // Through the transport protocol as the kernel sends it: TP.CM BAM, then TP.DT packets.
+  const auto packets = static_cast<std::uint8_t>((n + 6) / 7);
+  const std::array<std::uint8_t, 8> cm{
+      0x20, static_cast<std::uint8_t>(n), 0, packets, 0xFF, 0xCA, 0xFE, 0x00};
+  p->fold(can::j1939::make_frame({7, can::j1939::kPgnTpConnectionManagement, 128, 255}, cm), v,
+          2.0);
+  for (std::uint8_t k = 0; k < packets; ++k) {
+    std::array<std::uint8_t, 8> dt{};
+    dt.fill(0xFF);
+    dt[0] = static_cast<std::uint8_t>(k + 1);
+    for (std::size_t i = 0; i < 7 && k * 7u + i < n; ++i)
+      dt[1 + i] = buf[k * 7u + i];
+    p->fold(can::j1939::make_frame({7, can::j1939::kPgnTpDataTransfer, 128, 255}, dt), v, 2.1);
+  }
+  ASSERT_TRUE(v.dm1);
+  ASSERT_EQ(v.dm1->active().size(), 3u);
+  can::GatewayHealthMsg h;
+  h.sensor_state = can::SensorState::ok;
+  h.calibration_file = can::CalibrationFileState::ok;
+  p->fold(can::j1939::make_frame({6, can::j1939::kPgnGatewayHealth, 128, 255},
+                                 can::j1939::native_payload(h)),
+          v, 2.2);
+  const auto verdict = p->judge(v, 2.3);
+  std::vector<std::string> words = verdict.faults;
+  words.insert(words.end(), verdict.notes.begin(), verdict.notes.end());
+  EXPECT_EQ(words.size(), 3u);
+  for (const std::string expected :
+       {"mount shift suspected: the calibration no longer fits (SPN 520197 FMI 13)",
+        "magnetic and tilt estimates of the mount disagree (SPN 520197 FMI 2)",
+        "magnetic field disturbed: heading degraded (SPN 520198 FMI 2)"}) {
+    EXPECT_NE(std::find(words.begin(), words.end(), expected), words.end()) << expected;
+  }
 }
 
 }  // namespace

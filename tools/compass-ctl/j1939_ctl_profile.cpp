@@ -1,10 +1,11 @@
 // The J1939 CtlProfile (docs/j1939.md): commands as GatewayCommand on Proprietary A 61184
 // addressed to the gateway (native 8-byte payload), acks addressed back to the tool; the native
 // messages on Proprietary B (heading, field, raw field, calibration status and result, health,
-// counters, drops) decoded with can/j1939/native_payloads, 65256 and 61459 counted, DM1 (single
-// frame or reassembled from BAM) giving the active DTCs. Health: the native GatewayHealth rule
-// plus the DM1 DTCs of a fault (not those about the calibration: running uncompensated is no
-// fault of the gateway, as with the native protocol).
+// counters, drops, the CompassIntegrity pages) decoded with can/j1939/native_payloads, 65256 and
+// 61459 counted, DM1 (single frame or reassembled from BAM) giving the active DTCs, each in the
+// words of can/j1939/gateway_dtcs.hpp. Health: the native GatewayHealth rule plus the DM1 DTCs
+// of a fault (not those about the calibration: running uncompensated is no fault of the
+// gateway, as with the native protocol; which DTCs are faults is dtc_is_fault's).
 #include "can/j1939/diagnostics.hpp"
 #include "can/j1939/j1939_codec.hpp"
 #include "can/j1939/native_payloads.hpp"
@@ -49,7 +50,9 @@ bool take_native(MessageKind k, GatewayView& v, std::span<const std::uint8_t> p)
       return take(v.counters, p);
     case MessageKind::gateway_drops:
       return take(v.drops, p);
-    case MessageKind::compass_integrity:  // not carried on J1939 (its conditions are DTCs)
+    case MessageKind::compass_integrity:  // one page per frame
+      return take(v.integrity_mount, p) || take(v.integrity_tilt, p) ||
+             take(v.integrity_disturbance, p);
     case MessageKind::gateway_command:
     case MessageKind::gateway_command_ack:
       return false;
