@@ -519,6 +519,11 @@ std::vector<KeySpec> make_specs() {
            &Nmea2000Settings::field_hz, kMinRateHz);
   n2k_rate("heartbeat_hz", "--n2k-heartbeat-rate", "126993 Heartbeat rate, Hz (1/60 = 60 s)",
            &Nmea2000Settings::heartbeat_hz, 1.0 / 655.0);
+  k.push_back(enum_key<DisturbedHeading>(
+      "nmea2000.disturbed_heading", "--n2k-disturbed-heading",
+      "While the magnetic field is disturbed: 127250 heading (and the rate of turn and yaw from "
+      "it) not available, or as measured",
+      [](auto& c) -> auto& { return c.nmea2000.disturbed_heading; }));
 
   // [j1939]
   k.push_back(integer_key<std::uint8_t>(

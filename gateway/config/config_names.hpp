@@ -47,6 +47,14 @@ struct EnumNames<TxMode> {
 };
 
 template <>
+struct EnumNames<DisturbedHeading> {
+  static constexpr std::array names{
+      std::pair{DisturbedHeading::not_available, std::string_view{"not-available"}},
+      std::pair{DisturbedHeading::measured, std::string_view{"measured"}},
+  };
+};
+
+template <>
 struct EnumNames<PitchRollOrder> {
   static constexpr std::array names{
       std::pair{PitchRollOrder::pitch_roll, std::string_view{"pitch-roll"}},

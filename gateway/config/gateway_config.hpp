@@ -151,6 +151,12 @@ struct CalibrationSettings {
 // "Steering and Control surfaces", function 160 "Heading Sensors"), industry group Marine,
 // arbitrary-address capable.
 inline constexpr std::uint16_t kUnregisteredManufacturerCode = 2046;
+// What 127250 (and the 127251 rate of turn and the 127257 yaw computed from it) carry while the
+// field disturbance detector flags the sample (docs/nmea2000.md "While the field is
+// disturbed"): NMEA 2000 has no quality field there, so not_available sends the standard's
+// "data not available" and the receivers see a heading loss; measured sends the heading as
+// measured.
+enum class DisturbedHeading : std::uint8_t { not_available, measured };
 struct Nmea2000Settings {
   std::uint8_t preferred_address = 35;  // 0..252; the last claimed address, kept, wins over it
   // 21 bits; unset: derived from /etc/machine-id and the serial device (stable across restarts).
@@ -169,6 +175,7 @@ struct Nmea2000Settings {
   double heartbeat_hz = 1.0 / 60.0;  // 126993
   // The heading window of the rate-of-turn estimate (gateway/pipeline/rate_of_turn.hpp).
   std::chrono::milliseconds rate_of_turn_window{500};
+  DisturbedHeading disturbed_heading = DisturbedHeading::not_available;
 
   friend bool operator==(const Nmea2000Settings&, const Nmea2000Settings&) = default;
 };

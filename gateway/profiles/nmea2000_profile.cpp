@@ -122,6 +122,7 @@ Nmea2000Profile::Nmea2000Profile(const GatewayConfig& config, const ProfileConte
                                  Clock::time_point start)
     : manufacturer_code_(config.nmea2000.manufacturer_code),
       raw_field_(config.output.raw_field),
+      disturbed_heading_(config.nmea2000.disturbed_heading),
       name_(nmea2000_name(config.nmea2000, context.stable_identity)),
       software_version_(std::string("compass-gateway ") + CGW_VERSION),
       serial_code_(text_of(nm::unpack(name_).identity_number)),
@@ -286,6 +287,10 @@ std::size_t Nmea2000Profile::slot(std::uint32_t pgn) const noexcept {
   }
 }
 
+bool Nmea2000Profile::heading_withheld(const CarrierOutputs& o) const noexcept {
+  return o.field_disturbed && disturbed_heading_ == DisturbedHeading::not_available;
+}
+
 const CarrierOutputs* Nmea2000Profile::take_fresh(std::uint32_t pgn,
                                                   const GatewaySnapshot& g) noexcept {
   if (!g.latest || !*g.latest) return nullptr;
@@ -302,7 +307,12 @@ void Nmea2000Profile::on_sample(const CarrierOutputs& o, Clock::time_point now,
                                 ProfileOutput& out) {
   sid_ = sid_sample_ ? static_cast<std::uint8_t>(sid_ >= 252 ? 0 : sid_ + 1) : std::uint8_t{0};
   sid_sample_ = o.key();
-  if (o.heading_deg) {
+  const bool withheld = heading_withheld(o);
+  // The rate starts again after a disturbance: the samples just before the flag was raised (it
+  // takes two) may already be disturbed, and a slope across the gap would mix both.
+  if (withheld && !rate_withheld_) rate_of_turn_.reset();
+  rate_withheld_ = withheld;
+  if (o.heading_deg && !withheld) {
     if (rate_reference_ != o.reference) rate_of_turn_.reset();
     rate_reference_ = o.reference;
     rate_of_turn_.add(*o.heading_deg, o.sample_time);
@@ -347,7 +357,7 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
                           ? n2k::DirectionReference::true_north
                           : n2k::DirectionReference::magnetic;
       }
-      if (o) {
+      if (o && !heading_withheld(*o)) {
         m.heading_rad = rad(o->heading_deg);
         m.deviation_rad = rad(o->deviation_east_deg);
       }
@@ -358,7 +368,9 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
       n2k::RateOfTurn m;
       const CarrierOutputs* o = take_fresh(pgn, g);
       m.sid = sid_for(o);
-      if (sensor_live(g.sensor_state)) m.rate_rad_s = rad(rate_of_turn_.rate_deg_s(now));
+      if (sensor_live(g.sensor_state) && !rate_withheld_) {
+        m.rate_rad_s = rad(rate_of_turn_.rate_deg_s(now));
+      }
       out.send(n2k::encode(m, route()), can::TxClass::periodic);
       return;
     }
@@ -367,7 +379,7 @@ void Nmea2000Profile::send_pgn(std::uint32_t pgn, const GatewaySnapshot& g, std:
       const CarrierOutputs* o = take_fresh(pgn, g);
       m.sid = sid_for(o);
       if (o) {
-        m.yaw_rad = yaw_rad(o->heading_deg);
+        if (!heading_withheld(*o)) m.yaw_rad = yaw_rad(o->heading_deg);
         m.pitch_rad = rad(o->pitch_deg);
         m.roll_rad = rad(o->roll_deg);
       }

@@ -13,6 +13,11 @@
 //   on request: 60928, 126996 Product Information, 126464 PGN lists, and every PGN above;
 //   59392 NAK for a request addressed to us for anything else.
 //
+// While the field disturbance detector flags a sample, its heading (127250, with the deviation),
+// the rate of turn from it (127251) and the yaw (127257) go as "data not available" with
+// nmea2000.disturbed_heading = not-available (the default): 127250 has no quality field, and a
+// receiver that gets a number steers by it (docs/nmea2000.md "While the field is disturbed").
+//
 // Network management: the address-claim machine of can/netmgmt, fed with received claims and
 // requests. Data, acks and answers go out only from a claimed address (after its 250 ms); while
 // there is none, commands are not taken (nobody could be answered) and nothing but claims is
@@ -76,9 +81,12 @@ class Nmea2000Profile final : public NetworkProfile {
   // The latest outputs if PGN `pgn` has not carried them yet (freshness per PGN).
   const CarrierOutputs* take_fresh(std::uint32_t pgn, const GatewaySnapshot& g) noexcept;
   std::size_t slot(std::uint32_t pgn) const noexcept;
+  // The heading of `o` is not to be sent (disturbed, and disturbed_heading = not-available).
+  bool heading_withheld(const CarrierOutputs& o) const noexcept;
 
   std::uint16_t manufacturer_code_;
   bool raw_field_;
+  DisturbedHeading disturbed_heading_;
   std::uint64_t name_;
   std::string software_version_;
   std::string serial_code_;
@@ -89,6 +97,7 @@ class Nmea2000Profile final : public NetworkProfile {
   can::n2k::FastPacketEncoder fast_packets_;
   RateOfTurn rate_of_turn_;
   std::optional<can::HeadingReference> rate_reference_;
+  bool rate_withheld_ = false;  // the newest sample's heading is withheld: so is the rate
 
   // SID: one per sample, 0..252 then 0; the PGNs computed from one sample carry the same.
   std::uint8_t sid_ = 0;

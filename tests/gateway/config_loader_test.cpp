@@ -302,6 +302,8 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
       "4",
       "--n2k-heartbeat-rate",
       "0.1",
+      "--n2k-disturbed-heading",
+      "measured",
       "--j1939-address",
       "140",
       "--j1939-identity-number",
@@ -377,6 +379,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.nmea2000.variation_hz = 0.5;
   e.nmea2000.field_hz = 4.0;
   e.nmea2000.heartbeat_hz = 0.1;
+  e.nmea2000.disturbed_heading = DisturbedHeading::measured;
   e.j1939.preferred_address = 140;
   e.j1939.identity_number = 777;
   e.j1939.manufacturer_code = 100;
@@ -393,7 +396,7 @@ TEST(ConfigLoader, EveryKeyIsSettableFromTheCommandLine) {
   e.j1939.calibration_stale_days = 30;
   EXPECT_EQ(c, e);
   // The list above has one flag per key of the table.
-  EXPECT_EQ(config_keys().size(), 65u);
+  EXPECT_EQ(config_keys().size(), 66u);
 }
 
 // Issue 12: send on sample is the default where latency matters; J1939 keeps its fixed rate.
@@ -463,6 +466,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadValue{{"--access-key", "4294967296"}, "calibration.access_key"},
         BadValue{{"--allow-mode-switch", "sometimes"}, "calibration.allow_sensor_mode_switch"},
         BadValue{{"--log-level", "verbose"}, "log.level"},
+        BadValue{{"--n2k-disturbed-heading", "frozen"}, "nmea2000.disturbed_heading"},
         BadValue{{"--no-such-flag", "1"}, "--no-such-flag"},
         BadValue{{"--config", "/nonexistent/compass.toml"}, "/nonexistent/compass.toml"},
         BadValue{{"--config", "/"}, "/"}));
@@ -499,6 +503,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"[calibration]\naccess_key = 99999999999\n", "calibration.access_key"},
         BadFile{"[calibration]\nmin_samples = [1, 2]\n", "calibration.min_samples"},
         BadFile{"[log]\nlevel = \"loud\"\n", "log.level"},
+        BadFile{"[nmea2000]\ndisturbed_heading = \"not_available\"\n",
+                "nmea2000.disturbed_heading"},
         BadFile{"[serial\nbaud = 1\n", ":1:"}));  // TOML syntax error: file:line:column
 
 TEST(ConfigLoader, EveryProblemIsReportedOnItsOwnLine) {
@@ -561,6 +567,18 @@ TEST(ConfigNames, RoundTrip) {
   }
   EXPECT_FALSE(enum_from_name<LogLevel>("INFO").has_value());  // names are exact
   EXPECT_EQ(name_choices<CompensationMethod>(), "exact|small-angle");
+}
+
+// Issue 15: what 127250 carries while the field is disturbed; not available by default.
+TEST(ConfigLoader, DisturbedHeadingIsNotAvailableByDefaultAndCanBeMeasured) {
+  EXPECT_EQ(GatewayConfig{}.nmea2000.disturbed_heading, DisturbedHeading::not_available);
+  EXPECT_EQ(name_choices<DisturbedHeading>(), "not-available|measured");
+  TomlFile f("[nmea2000]\ndisturbed_heading = \"measured\"\n");
+  EXPECT_EQ(expect_config(run({"--config", f.path()})).nmea2000.disturbed_heading,
+            DisturbedHeading::measured);
+  EXPECT_EQ(expect_config(run({"--config", f.path(), "--n2k-disturbed-heading", "not-available"}))
+                .nmea2000.disturbed_heading,
+            DisturbedHeading::not_available);
 }
 
 TEST(ConfigLoader, InitCommandsAreAListInTheFileAndARepeatedFlag) {

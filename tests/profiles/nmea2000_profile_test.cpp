@@ -1,7 +1,8 @@
 // The NMEA 2000 profile (gateway/profiles/nmea2000_profile.hpp) driven directly with `now`:
 // address claim before any data, moving on a lost claim, SIDs shared per sample, reference and
 // variation as they really are, commands answered to their sender, requests answered or NAKed,
-// and bad or foreign frames changing nothing. Frames are decoded with the can/nmea2000 codecs.
+// and bad or foreign frames changing nothing; a heading of a disturbed field goes as not
+// available unless configured otherwise. Frames are decoded with the can/nmea2000 codecs.
 #include "gateway/profiles/nmea2000_profile.hpp"
 
 #include <gtest/gtest.h>
@@ -120,6 +121,15 @@ class Nmea2000ProfileTest : public ::testing::Test {
     o.reference = ref;
     o.field_body_uT = Eigen::Vector3d(20, 0, 45);
     o.field_sensor_uT = Eigen::Vector3d(19, 1, 45);
+    latest_ = o;
+    return o;
+  }
+
+  // A sample the field disturbance detector flagged (gateway/pipeline/integrity_monitor.hpp).
+  CarrierOutputs disturbed_sample(double heading_deg, Clock::time_point t) {
+    CarrierOutputs o = sample(heading_deg, t);
+    o.field_disturbed = true;
+    o.heading_sigma_deg = 14.2;
     latest_ = o;
     return o;
   }
@@ -474,6 +484,109 @@ TEST_F(Nmea2000ProfileTest, SendOnSampleSendsTheSamplesPgnsAtOnceWithOneSid) {
   const auto na = decoded<n2k::VesselHeading>(quiet);
   ASSERT_EQ(na.size(), 1u);
   EXPECT_FALSE(na[0].message.heading_rad);
+}
+
+// Issue 15: 127250 has no quality field, so by default (nmea2000.disturbed_heading =
+// not-available) a disturbed sample's heading, deviation, the rate of turn and the yaw go as
+// "data not available"; pitch, roll, the variation and the measured field stay. The rate starts
+// again after the disturbance instead of mixing disturbed headings in.
+TEST_F(Nmea2000ProfileTest, ADisturbedHeadingGoesAsNotAvailableByDefault) {
+  config_.nmea2000.attitude_hz = 10.0;
+  declination_ = 2.0;
+  Nmea2000Profile p = claimed();
+  const auto send = [&](const CarrierOutputs& o) {
+    ProfileOutput out;
+    p.on_sample(o, o.sample_time, out);
+    return out;
+  };
+  send(sample(10.0, t0 + 300ms));
+  const ProfileOutput before = send(sample(11.0, t0 + 400ms));
+  ASSERT_EQ(decoded<n2k::RateOfTurn>(before).size(), 1u);
+  EXPECT_NEAR(*decoded<n2k::RateOfTurn>(before)[0].message.rate_rad_s, 10.0 * M_PI / 180.0, 1e-6);
+
+  for (auto t : {t0 + 500ms, t0 + 600ms}) {
+    const ProfileOutput out = send(disturbed_sample(40.0, t));
+    const auto h = decoded<n2k::VesselHeading>(out);
+    ASSERT_EQ(h.size(), 1u);
+    EXPECT_FALSE(h[0].message.heading_rad);
+    EXPECT_FALSE(h[0].message.deviation_rad);
+    EXPECT_TRUE(h[0].message.sid) << "the frame of this sample, without its heading";
+    ASSERT_TRUE(h[0].message.variation_rad);
+    EXPECT_NEAR(*h[0].message.variation_rad, 2.0 * M_PI / 180.0, 1e-4);
+    const auto r = decoded<n2k::RateOfTurn>(out);
+    ASSERT_EQ(r.size(), 1u);
+    EXPECT_FALSE(r[0].message.rate_rad_s);
+    const auto a = decoded<n2k::Attitude>(out);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_FALSE(a[0].message.yaw_rad);
+    ASSERT_TRUE(a[0].message.pitch_rad);
+    EXPECT_NEAR(*a[0].message.pitch_rad, 2.0 * M_PI / 180.0, 1e-4);
+    EXPECT_EQ(count_pgn(out, 65281), 1u) << "the measured field still goes";
+  }
+  // A stale tick in between repeats nothing: still not available.
+  ProfileOutput tick;
+  p.on_tick(snapshot(), t0 + 650ms, tick);
+  for (const auto& r : decoded<n2k::RateOfTurn>(tick))
+    EXPECT_FALSE(r.message.rate_rad_s);
+
+  // Cleared: the heading at once; the rate from two undisturbed samples, not across the gap.
+  const ProfileOutput first = send(sample(12.0, t0 + 700ms));
+  ASSERT_EQ(decoded<n2k::VesselHeading>(first).size(), 1u);
+  EXPECT_NEAR(*decoded<n2k::VesselHeading>(first)[0].message.heading_rad, 12.0 * M_PI / 180.0,
+              1e-4);
+  ASSERT_EQ(decoded<n2k::RateOfTurn>(first).size(), 1u);
+  EXPECT_FALSE(decoded<n2k::RateOfTurn>(first)[0].message.rate_rad_s);
+  const ProfileOutput second = send(sample(13.0, t0 + 800ms));
+  ASSERT_EQ(decoded<n2k::RateOfTurn>(second).size(), 1u);
+  EXPECT_NEAR(*decoded<n2k::RateOfTurn>(second)[0].message.rate_rad_s, 10.0 * M_PI / 180.0, 1e-6);
+  ASSERT_EQ(decoded<n2k::Attitude>(second).size(), 1u);
+  EXPECT_NEAR(*decoded<n2k::Attitude>(second)[0].message.yaw_rad, 13.0 * M_PI / 180.0, 1e-4);
+}
+
+// nmea2000.disturbed_heading = measured: the disturbed heading goes as measured, and so do the
+// rate of turn and the yaw computed from it.
+TEST_F(Nmea2000ProfileTest, WithMeasuredTheDisturbedHeadingIsSent) {
+  config_.nmea2000.attitude_hz = 10.0;
+  config_.nmea2000.disturbed_heading = cgw::gateway::DisturbedHeading::measured;
+  Nmea2000Profile p = claimed();
+  ProfileOutput ignored;
+  p.on_sample(disturbed_sample(10.0, t0 + 300ms), t0 + 300ms, ignored);
+  ProfileOutput out;
+  p.on_sample(disturbed_sample(11.0, t0 + 400ms), t0 + 400ms, out);
+  const auto h = decoded<n2k::VesselHeading>(out);
+  ASSERT_EQ(h.size(), 1u);
+  ASSERT_TRUE(h[0].message.heading_rad);
+  EXPECT_NEAR(*h[0].message.heading_rad, 11.0 * M_PI / 180.0, 1e-4);
+  const auto r = decoded<n2k::RateOfTurn>(out);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_TRUE(r[0].message.rate_rad_s);
+  EXPECT_NEAR(*r[0].message.rate_rad_s, 10.0 * M_PI / 180.0, 1e-6);
+  const auto a = decoded<n2k::Attitude>(out);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_TRUE(a[0].message.yaw_rad);
+  EXPECT_NEAR(*a[0].message.yaw_rad, 11.0 * M_PI / 180.0, 1e-4);
+}
+
+// The fixed schedule (tx_mode schedule) withholds it the same way.
+TEST_F(Nmea2000ProfileTest, OnTheScheduleADisturbedHeadingIsWithheldToo) {
+  config_.rates.tx_mode = cgw::gateway::TxMode::schedule;
+  Nmea2000Profile p = claimed();
+  // The 127250 of a tick 100 ms after the sample.
+  const auto heading_after = [&](const CarrierOutputs& o) {
+    ProfileOutput ignored;
+    p.on_sample(o, o.sample_time, ignored);
+    ProfileOutput out;
+    p.on_tick(snapshot(), o.sample_time + 100ms, out);
+    const auto h = decoded<n2k::VesselHeading>(out);
+    EXPECT_EQ(h.size(), 1u);
+    return h.empty() ? n2k::VesselHeading{} : h[0].message;
+  };
+  const n2k::VesselHeading disturbed = heading_after(disturbed_sample(10.0, t0 + 300ms));
+  EXPECT_TRUE(disturbed.sid);
+  EXPECT_FALSE(disturbed.heading_rad);
+  const n2k::VesselHeading after = heading_after(sample(11.0, t0 + 450ms));
+  ASSERT_TRUE(after.heading_rad);
+  EXPECT_NEAR(*after.heading_rad, 11.0 * M_PI / 180.0, 1e-4);
 }
 
 }  // namespace
