@@ -43,7 +43,9 @@ class Candump:
     """candump -L of the gateway's own IDs only (kernel filters: the flood on 0x530 never
     reaches this socket, so the capture cannot itself overflow and undercount)."""
 
-    FILTERS = "vcan0,500:7F0,510:7F0,520:7F0,540:7C0,580:7E0"
+    # Every slot of the base but the command slot 0x530 (0x580:0x780 = slots 8..15, so a new
+    # message is captured too: CompassIntegrity on 0x5A0 was counted as flood before).
+    FILTERS = "vcan0,500:7F0,510:7F0,520:7F0,540:7C0,580:780"
 
     def __init__(self, path):
         self.path = path
