@@ -106,7 +106,9 @@ NativeProfile::NativeProfile(const GatewayConfig& config, Clock::time_point star
     : ids_(id_scheme(config.can)),
       tx_(tx_table(config), start),
       data_(tx_mode_of(config), data_table(config), start),
-      outputs_(config.output.heading_reference) {}
+      outputs_(config.output.heading_reference),
+      disturbance_cycle_(std::chrono::milliseconds(
+          can::message_spec(can::MessageKind::compass_integrity).fast_cycle_time_ms)) {}
 
 std::vector<can_filter> NativeProfile::receive_filters() const {
   return can::gateway_receive_filters(ids_);
@@ -174,43 +176,36 @@ void NativeProfile::on_tick(const GatewaySnapshot& g, Clock::time_point now, Pro
         out.send(can::encode(drops_message(g), ids_), can::TxClass::periodic);
         break;
       case can::MessageKind::compass_integrity:
-        if (g.integrity) send_integrity(*g.integrity, Pages{}, now, out);
+        if (g.integrity) send_integrity(*g.integrity, IntegrityPages{}, now, out);
         break;
       default:
         break;
     }
   });
-  if (g.integrity) {
-    disturbed_ = g.integrity->disturbance.disturbed;
-    if (disturbed_ && now >= next_disturbance_page_) {
-      send_integrity(*g.integrity, Pages{false, false, true}, now, out);
-    }
+  if (g.integrity && disturbance_cycle_.due(*g.integrity, now)) {
+    send_integrity(*g.integrity, IntegrityPages::disturbance_only(), now, out);
   }
 }
 
 void NativeProfile::on_integrity(const IntegrityReport& r, const IntegrityChanges& c,
                                  Clock::time_point now, ProfileOutput& out) {
-  disturbed_ = r.disturbance.disturbed;
-  send_integrity(r, Pages{c.mount_state, c.disagreement, c.disturbance}, now, out);
+  send_integrity(r, IntegrityPages::changed(c), now, out);
 }
 
-void NativeProfile::send_integrity(const IntegrityReport& r, Pages pages, Clock::time_point now,
-                                   ProfileOutput& out) {
+void NativeProfile::send_integrity(const IntegrityReport& r, IntegrityPages pages,
+                                   Clock::time_point now, ProfileOutput& out) {
   const IntegrityMessages m = integrity_messages(r);
   constexpr auto cls = can::TxClass::periodic_paged;
   if (pages.mount) out.send(can::encode(m.mount, ids_), cls);
   if (pages.tilt) out.send(can::encode(m.tilt, ids_), cls);
-  if (pages.disturbance) {
-    out.send(can::encode(m.disturbance, ids_), cls);
-    next_disturbance_page_ =
-        now + std::chrono::milliseconds(
-                  can::message_spec(can::MessageKind::compass_integrity).fast_cycle_time_ms);
-  }
+  if (pages.disturbance) out.send(can::encode(m.disturbance, ids_), cls);
+  disturbance_cycle_.sent(r, pages, now);
 }
 
 Clock::time_point NativeProfile::next_wakeup() const noexcept {
   const Clock::time_point next = std::min(tx_.next_deadline(), data_.next_wakeup());
-  return disturbed_ ? std::min(next, next_disturbance_page_) : next;
+  const auto fast = disturbance_cycle_.next_wakeup();
+  return fast ? std::min(next, *fast) : next;
 }
 
 void NativeProfile::send_health(const GatewaySnapshot& g, ProfileOutput& out) {

@@ -14,6 +14,7 @@
 #include "gateway/pipeline/integrity_messages.hpp"
 #include "gateway/pipeline/output_messages.hpp"
 #include "gateway/pipeline/tx_schedule.hpp"
+#include "gateway/profiles/integrity_pages.hpp"
 #include "gateway/profiles/network_profile.hpp"
 #include "gateway/profiles/profile_support.hpp"
 
@@ -42,13 +43,7 @@ class NativeProfile final : public NetworkProfile {
 
  private:
   void send_health(const GatewaySnapshot& g, ProfileOutput& out);
-  // CompassIntegrity pages; the Disturbance page also sets its fast-cycle deadline.
-  struct Pages {
-    bool mount = true;
-    bool tilt = true;
-    bool disturbance = true;
-  };
-  void send_integrity(const IntegrityReport& r, Pages pages, Clock::time_point now,
+  void send_integrity(const IntegrityReport& r, IntegrityPages pages, Clock::time_point now,
                       ProfileOutput& out);
   // CompassHeading, CompassField or CompassFieldRaw, fresh or not-available.
   void send_data(can::MessageKind k, can::SensorState state, ProfileOutput& out);
@@ -58,9 +53,7 @@ class NativeProfile final : public NetworkProfile {
   BasicDataTx<can::MessageKind> data_;
   OutputMessages outputs_;
   HealthCounts health_;
-  // While disturbed the Disturbance page goes out at the catalog's fast cycle.
-  bool disturbed_ = false;
-  Clock::time_point next_disturbance_page_{};
+  DisturbancePageCycle disturbance_cycle_;
   // 29-bit: the sender of the command the session answers next. The session answers each
   // command at once (one event in, one SendAck out, in order), so the last sender is the one.
   std::uint8_t reply_to_ = can::kDefaultToolAddress;
