@@ -3,7 +3,9 @@
 #include <cmath>
 #include <string_view>
 
+#include "calib/mount_monitor.hpp"
 #include "can/j1939/gateway_dtcs.hpp"
+#include "can/number_text.hpp"
 #include "can/protocol_enum_names.hpp"
 
 namespace cgw::ctl {
@@ -38,6 +40,47 @@ bool leads_to(Opcode op, CalibrationState s) {
       return false;
   }
   return false;
+}
+
+// Why the gateway refuses AdoptMonitorEstimate, from the state it is in (the session's rule:
+// a calibration applied, no session running, no result Ready, and a verdict of the monitor).
+std::string adopt_refusal(std::optional<CalibrationState> state) {
+  const std::string no_verdict =
+      "the mount monitor has no verdict yet (not enough turning since the last calibration, or "
+      "a calibration without a swing to compare with)";
+  if (!state) return no_verdict + ", or no calibration is applied, or a session is running";
+  switch (*state) {
+    case CalibrationState::idle:
+      return "no calibration is applied, so the mount monitor has nothing to check";
+    case CalibrationState::collecting:
+    case CalibrationState::computing:
+      return "a calibration session is running (abort it first)";
+    case CalibrationState::ready:
+      return "a calibration result is ready (commit it, or abort to discard it, first)";
+    case CalibrationState::failed:
+    case CalibrationState::committed:
+      return no_verdict;
+  }
+  return no_verdict;
+}
+
+std::string signed_fixed(double v, int decimals) {
+  return (v >= 0.0 ? "+" : "") + can::fixed_decimal(v, decimals);
+}
+
+std::string deg(const std::optional<double>& v, int decimals = 2) {
+  return v ? can::fixed_decimal(*v, decimals) + "°" : "n/a";
+}
+
+// "alpha 1.02° ± 0.11°, beta -0.48° ± 0.09°"
+template <class Page>
+std::string estimate_text(const Page& p) {
+  return "alpha " + deg(p.alpha_deg) + " ± " + deg(p.sigma_alpha_deg) + ", beta " +
+         deg(p.beta_deg) + " ± " + deg(p.sigma_beta_deg);
+}
+
+std::string turning_text(const std::optional<double>& turning_deg) {
+  return turning_deg ? degrees_text(*turning_deg) + " of turning" : "turning n/a";
 }
 
 }  // namespace
@@ -185,9 +228,7 @@ std::string ack_words(Opcode op, CommandResult result, std::optional<Calibration
           why = "there is no previous calibration to go back to";
           break;
         case Opcode::adopt_monitor_estimate:
-          why =
-              "the mount monitor has no estimate yet (not enough turning since the last "
-              "calibration), or a calibration session is running";
+          why = adopt_refusal(state);
           break;
         case Opcode::request_status:
         case Opcode::set_declination:
@@ -248,6 +289,78 @@ bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi) {
   using can::j1939::Fault;
   const auto f = can::j1939::fault_of(spn, fmi);
   return !f || (*f != Fault::no_calibration && *f != Fault::calibration_poor);
+}
+
+std::string mount_words(const can::CompassIntegrityMountMsg& m,
+                        const std::optional<can::CalibrationResultMsg>& applied) {
+  switch (m.state) {
+    case can::MountState::no_reference:
+      return "not monitored (no calibration with a swing to compare with)";
+    case can::MountState::unknown: {
+      // The monitor's own rule (the gateway runs it with the defaults): a verdict after this
+      // many blocks of turning.
+      const calib::MountMonitorSettings rule;
+      const double needed_deg = static_cast<double>(rule.min_blocks) * rule.block_turning_deg;
+      return "not enough turning yet (" +
+             (m.window_turning_deg ? degrees_text(*m.window_turning_deg) : std::string("n/a")) +
+             " of the " + degrees_text(needed_deg) + " a verdict needs)";
+    }
+    case can::MountState::consistent:
+      return "consistent with the calibration (" + estimate_text(m) + ", " +
+             turning_text(m.window_turning_deg) + ")";
+    case can::MountState::shift_suspected: {
+      std::string s = "SHIFT SUSPECTED: " + estimate_text(m);
+      if (applied && applied->active) {
+        s += " against the applied " + deg(applied->alpha_deg) + ", " + deg(applied->beta_deg);
+      }
+      return s + " (" + turning_text(m.window_turning_deg) +
+             "); adopt the estimate with `compass-ctl adopt`";
+    }
+  }
+  return "mount state " + std::to_string(static_cast<int>(m.state)) + " (unknown to this version)";
+}
+
+std::string tilt_words(const can::CompassIntegrityTiltMsg& t,
+                       const std::optional<can::CompassIntegrityMountMsg>& mount) {
+  if (mount && mount->state == can::MountState::no_reference) return mount_words(*mount);
+  const bool magnetic_known = mount && mount->alpha_deg && mount->beta_deg;
+  if (!t.alpha_deg || !t.beta_deg) {
+    return "no estimate (the device reports no tilt, or not enough turning yet)";
+  }
+  std::string s = estimate_text(t) + " from the mean tilt over driving";
+  if (t.estimates_disagree) {
+    s += "; DISAGREES with the magnetic estimate by more than " +
+         can::fixed_decimal(calib::MountMonitorSettings{}.disagreement_sigmas, 0) +
+         "σ: the accelerometer and the magnetometer are not aligned with each other, or one of "
+         "them moved";
+  } else if (magnetic_known) {
+    s += "; agrees with the magnetic estimate";
+  }
+  return s;
+}
+
+std::string field_words(const can::CompassIntegrityDisturbanceMsg& d) {
+  const std::string count = d.disturbances
+                                ? std::to_string(*d.disturbances) +
+                                      (*d.disturbances == 1 ? " disturbance" : " disturbances") +
+                                      " since start"
+                                : std::string("disturbances n/a");
+  const std::string sigma =
+      d.heading_sigma_deg ? "heading ± " + deg(d.heading_sigma_deg) + " (1σ)" : std::string();
+  if (d.disturbed) {
+    return "DISTURBED (magnitude " +
+           (d.magnitude_deviation_uT ? signed_fixed(*d.magnitude_deviation_uT, 1) + " µT"
+                                     : std::string("n/a")) +
+           ", inclination " +
+           (d.inclination_deviation_deg ? signed_fixed(*d.inclination_deviation_deg, 1) + "°"
+                                        : std::string("n/a")) +
+           "), the heading is the measured one, degraded" + (sigma.empty() ? "" : ", " + sigma) +
+           ", " + count;
+  }
+  if (!d.heading_sigma_deg) {
+    return "not checked (no calibration with a swing, or no field sample yet), " + count;
+  }
+  return "as calibrated, " + sigma + ", " + count;
 }
 
 }  // namespace cgw::ctl

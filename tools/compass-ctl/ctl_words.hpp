@@ -1,13 +1,15 @@
 // compass-ctl's plain-words text for what the gateway reports: reason codes (while collecting
 // and at the end), command acks (with the state they were answered in), states, sensor, bus and
-// calibration-file states. Pure: enums and numbers in, English out; the wire names themselves
-// come from can/protocol_enum_names.hpp. Angles in degrees.
+// calibration-file states, and the integrity report (the CompassIntegrity pages: mount monitor,
+// tilt estimate, field disturbance). Pure: enums and numbers in, English out; the wire names
+// themselves come from can/protocol_enum_names.hpp. Angles in degrees, field in µT.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "can/messages.hpp"
 #include "can/nmea2000/n2k_enums.hpp"
 #include "can/protocol_enums.hpp"
 
@@ -30,6 +32,17 @@ std::string dtc_words(std::uint32_t spn, std::uint8_t fmi);
 // calibration itself (none, stale, poor: the gateway works, uncompensated or less accurate),
 // and any DTC that is not the gateway's.
 bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi);
+
+// The integrity report in words, one line per CompassIntegrity page (what follows "mount:",
+// "tilt:", "magnetic field:"). `applied` is the calibration the gateway applies (a
+// CalibrationResult with Active = Yes; ignored otherwise): a suspected shift is set beside it.
+// `mount`: the Mount page, which says whether anything is monitored and whether there was a
+// magnetic estimate the tilt one was compared with.
+std::string mount_words(const can::CompassIntegrityMountMsg& m,
+                        const std::optional<can::CalibrationResultMsg>& applied = std::nullopt);
+std::string tilt_words(const can::CompassIntegrityTiltMsg& t,
+                       const std::optional<can::CompassIntegrityMountMsg>& mount);
+std::string field_words(const can::CompassIntegrityDisturbanceMsg& d);
 
 // What an ack means for the operator. `state` is the calibration state last seen from the
 // gateway (explains RejectedInState); `attempts` > 1 means earlier frames went unanswered, so a

@@ -100,7 +100,9 @@ HealthVerdict judge(const GatewayView& v) {
   HealthVerdict out;
   if (!v.health) return out;
   const auto& h = *v.health;
-  if (h.sensor_state != can::SensorState::ok) {
+  if (h.sensor_state == can::SensorState::field_disturbed) {
+    out.notes.push_back("sensor: " + sensor_words(h.sensor_state));
+  } else if (h.sensor_state != can::SensorState::ok) {
     out.faults.push_back("sensor: " + sensor_words(h.sensor_state));
   }
   if (h.bus_state == can::BusState::passive || h.bus_state == can::BusState::bus_off ||
@@ -111,8 +113,27 @@ HealthVerdict judge(const GatewayView& v) {
       h.calibration_file == can::CalibrationFileState::other_sensor) {
     out.faults.push_back("calibration file: " + calibration_file_words(h.calibration_file));
   }
+  // The integrity conditions are notes: the gateway works as configured, with a heading that is
+  // less accurate than the calibration promised (docs/compass-ctl.md "Health and integrity").
+  if (v.integrity_mount && v.integrity_mount->state == can::MountState::shift_suspected) {
+    out.notes.push_back(
+        "mount shift suspected: the committed calibration no longer fits the driving (`compass-ctl "
+        "adopt` commits the monitor's estimate)");
+  }
+  if (v.integrity_tilt && v.integrity_tilt->estimates_disagree) {
+    out.notes.push_back("the magnetic and the tilt-based mount estimates disagree");
+  }
+  if (v.integrity_disturbance && v.integrity_disturbance->disturbed &&
+      h.sensor_state != can::SensorState::field_disturbed) {
+    out.notes.push_back("magnetic field disturbed: the heading is the measured one, degraded");
+  }
   out.health = out.faults.empty() ? Health::healthy : Health::fault;
   return out;
+}
+
+bool integrity_settled(const GatewayView& v, double now_s) {
+  if (v.integrity_mount && v.integrity_tilt && v.integrity_disturbance) return true;
+  return v.first_seen_s && now_s - *v.first_seen_s >= kIntegrityWaitS;
 }
 
 }  // namespace cgw::ctl

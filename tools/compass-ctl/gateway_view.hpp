@@ -78,9 +78,16 @@ struct HealthVerdict {
   std::vector<std::string> faults;  // in words, empty unless fault
   std::vector<std::string> notes;   // shown, but no fault (e.g. J1939's "no calibration" DTC)
 };
-// not_seen until a GatewayHealth arrived. A fault: the sensor not Ok, the bus passive, off or
-// down, or a calibration file that is corrupt or of another sensor. (The profiles' own rules
-// are CtlProfile::judge.)
+// not_seen until a GatewayHealth arrived. A fault: the sensor not Ok (but FieldDisturbed), the
+// bus passive, off or down, or a calibration file that is corrupt or of another sensor. Notes,
+// no fault: a magnetic disturbance, a suspected mount shift, mount estimates that disagree
+// (the heading is degraded, the gateway is not at fault). (The profiles' own rules are
+// CtlProfile::judge.)
 HealthVerdict judge(const GatewayView& v);
+
+// The gateway sends every CompassIntegrity page once a second: `status` waits for all three,
+// or this long after the gateway was first seen (a gateway too old to send them).
+inline constexpr double kIntegrityWaitS = 1.5;
+bool integrity_settled(const GatewayView& v, double now_s);
 
 }  // namespace cgw::ctl

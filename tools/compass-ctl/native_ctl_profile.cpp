@@ -36,8 +36,8 @@ class NativeCtlProfile final : public CtlProfile {
   }
 
   std::vector<std::uint32_t> status_requests() const override { return {}; }
-  bool status_complete(const GatewayView& v, double) const override {
-    return v.health && v.status && v.result;
+  bool status_complete(const GatewayView& v, double now_s) const override {
+    return v.health && v.status && v.result && integrity_settled(v, now_s);
   }
   HealthVerdict judge(const GatewayView& v, double) const override { return ctl::judge(v); }
   std::string_view awaited() const noexcept override { return "its GatewayHealth"; }

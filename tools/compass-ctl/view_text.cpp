@@ -1,6 +1,8 @@
 #include "tools/compass-ctl/view_text.hpp"
 
 #include <algorithm>
+#include <array>
+#include <string_view>
 
 #include "can/message_catalog.hpp"
 #include "can/number_text.hpp"
@@ -41,7 +43,64 @@ ordered_json drops_json(const can::GatewayDropsMsg& d) {
           {"commands_rejected", d.commands_rejected}};
 }
 
+// The applied calibration, which a suspected shift is set beside.
+std::optional<can::CalibrationResultMsg> applied(const GatewayView& v) {
+  return v.result && v.result->active ? v.result : std::nullopt;
+}
+
+// The integrity lines, one per CompassIntegrity page seen, each after its label (mount, tilt,
+// magnetic field).
+std::string integrity_lines(const GatewayView& v, const std::array<std::string_view, 3>& labels) {
+  std::string s;
+  if (v.integrity_mount) {
+    s += std::string(labels[0]) + mount_words(*v.integrity_mount, applied(v)) + "\n";
+  }
+  if (v.integrity_tilt) {
+    s += std::string(labels[1]) + tilt_words(*v.integrity_tilt, v.integrity_mount) + "\n";
+  }
+  if (v.integrity_disturbance) {
+    s += std::string(labels[2]) + field_words(*v.integrity_disturbance) + "\n";
+  }
+  return s;
+}
+
+// A page's estimate: alpha, beta and their sigmas (null: not available).
+template <class Page>
+ordered_json estimate_json(const Page& p) {
+  return {{"alpha_deg", opt_json(p.alpha_deg)},
+          {"beta_deg", opt_json(p.beta_deg)},
+          {"sigma_alpha_deg", opt_json(p.sigma_alpha_deg)},
+          {"sigma_beta_deg", opt_json(p.sigma_beta_deg)}};
+}
+
 }  // namespace
+
+ordered_json integrity_json(const GatewayView& v) {
+  if (!v.integrity_mount && !v.integrity_tilt && !v.integrity_disturbance) return nullptr;
+  ordered_json j = ordered_json::object();
+  if (const auto& m = v.integrity_mount) {
+    ordered_json mount = {{"state", name(m->state)}};
+    mount.update(estimate_json(*m));
+    mount["window_turning_deg"] = opt_json(m->window_turning_deg);
+    mount["words"] = mount_words(*m, applied(v));
+    j["mount"] = mount;
+  }
+  if (const auto& t = v.integrity_tilt) {
+    ordered_json tilt = estimate_json(*t);
+    tilt["estimates_disagree"] = t->estimates_disagree;
+    tilt["words"] = tilt_words(*t, v.integrity_mount);
+    j["tilt"] = tilt;
+  }
+  if (const auto& d = v.integrity_disturbance) {
+    j["disturbance"] = {{"disturbed", d->disturbed},
+                        {"magnitude_deviation_uT", opt_json(d->magnitude_deviation_uT)},
+                        {"inclination_deviation_deg", opt_json(d->inclination_deviation_deg)},
+                        {"heading_sigma_deg", opt_json(d->heading_sigma_deg)},
+                        {"disturbances", opt_json(d->disturbances)},
+                        {"words", field_words(*d)}};
+  }
+  return j;
+}
 
 std::string render_result(const can::CalibrationResultMsg& r,
                           const std::optional<can::CalibrationStatusMsg>& status) {
@@ -113,6 +172,7 @@ std::string render_status(const GatewayView& v, const HealthVerdict& verdict, do
     }
   }
   if (v.result) s += "  active result:    " + result_line(*v.result) + "\n";
+  s += integrity_lines(v, {"  mount:            ", "  tilt:             ", "  magnetic field:   "});
   if (v.drops) {
     s += "  drops (total):    kernel rx " + std::to_string(v.drops->can_rx_dropped_kernel) +
          ", commands over budget " + std::to_string(v.drops->commands_dropped_budget) +
@@ -156,6 +216,7 @@ ordered_json status_json(const GatewayView& v, const HealthVerdict& verdict, dou
     j["dtcs"] = dtcs;
   }
   if (v.result) j["result"] = result_json(*v.result, std::nullopt);
+  j["integrity"] = integrity_json(v);
   if (v.drops) j["drops"] = drops_json(*v.drops);
   return j;
 }
@@ -198,6 +259,7 @@ std::string render_watch(const GatewayView& v, double now_s, const std::string& 
     s += "  health   sensor " + name(v.health->sensor_state) + ", bus " +
          name(v.health->bus_state) + "   [" + rate(MessageKind::gateway_health) + "]\n";
   }
+  s += integrity_lines(v, {"  mount    ", "  tilt     ", "  magnetic "});
   if (v.heartbeat) {
     s += "  heartbeat controller " + controller_state_words(v.heartbeat->controller1_state) + "\n";
   }
@@ -249,6 +311,7 @@ ordered_json watch_json(const GatewayView& v, double now_s) {
   for (const auto& [message, stats] : v.by_name)
     rates[message] = stats.rate_hz(now_s);
   j["rates_hz"] = rates;
+  j["integrity"] = integrity_json(v);
   if (v.drops) j["drops"] = drops_json(*v.drops);
   return j;
 }

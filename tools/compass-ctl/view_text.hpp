@@ -29,6 +29,10 @@ std::string render_result(const can::CalibrationResultMsg& r,
 nlohmann::ordered_json result_json(const can::CalibrationResultMsg& r,
                                    const std::optional<can::CalibrationStatusMsg>& status);
 
+// The CompassIntegrity pages as --json shows them (in status, watch and adopt alike): "mount",
+// "tilt", "disturbance", each with its numbers and its "words"; null before any page came.
+nlohmann::ordered_json integrity_json(const GatewayView& v);
+
 nlohmann::ordered_json ack_json(can::Opcode op, std::uint8_t sequence,
                                 const CommandOutcome& outcome, const AckVerdict& verdict);
 nlohmann::ordered_json progress_json(const ProgressSnapshot& s);
