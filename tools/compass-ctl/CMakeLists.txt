@@ -1,11 +1,13 @@
 # compass-ctl: the operator's CAN tool (docs/compass-ctl.md). The pure parts (gateway view,
-# command/ack/retry machine, words, progress and screens, the session report) are a library the
+# command/ack/retry machine, words, progress and screens, the session report, the reading of
+# an adoption) are a library the
 # unit tests link; only can_port.cpp touches a file descriptor. The profile adapters
 # (*_ctl_profile.cpp) decode with the codecs of can/, can/nmea2000 and can/j1939.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(cgw_compass_ctl_core STATIC
+  adoption.cpp
   bus_address.cpp
   command_exchange.cpp
   ctl_words.cpp
@@ -24,7 +26,7 @@ target_link_libraries(cgw_compass_ctl_core PUBLIC cgw::can cgw::nmea2000 cgw::j1
                                            nlohmann_json::nlohmann_json PRIVATE cgw::warnings)
 
 add_executable(compass-ctl main.cpp can_port.cpp gateway_link.cpp ctl_commands.cpp
-                           calibrate_command.cpp)
+                           calibrate_command.cpp adopt_command.cpp)
 target_link_libraries(compass-ctl PRIVATE cgw::compass_ctl_core CLI11::CLI11 cgw::warnings)
 target_compile_definitions(compass-ctl PRIVATE CGW_VERSION="${PROJECT_VERSION}")
 install(TARGETS compass-ctl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

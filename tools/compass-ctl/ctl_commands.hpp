@@ -1,5 +1,5 @@
-// The subcommands of compass-ctl (status, abort, revert, declination, calibrate, watch): each
-// drives a GatewayLink and prints through Output (text, or one JSON object per event), and
+// The subcommands of compass-ctl (status, abort, revert, declination, adopt, calibrate, watch):
+// each drives a GatewayLink and prints through Output (text, or one JSON object per event), and
 // returns the exit status (docs/compass-ctl.md "Exit status").
 #pragma once
 
@@ -52,6 +52,11 @@ int find_gateway(GatewayLink& link, const Output& out, const CommonSettings& c,
 
 int run_status(GatewayLink& link, const Output& out, const CommonSettings& c);
 int run_simple_command(GatewayLink& link, const Output& out, can::Opcode op, std::int32_t argument);
+
+// AdoptMonitorEstimate (argument: the access key), then the calibration the gateway applied.
+// Exit 0 adopted (the new CalibrationResult shown), 4 refused (no verdict of the monitor yet,
+// a session running, wrong key), 3 the gateway could not store it, 1 no answer.
+int run_adopt(GatewayLink& link, const Output& out, const CommonSettings& c);
 
 struct CalibrateSettings {
   std::optional<bool> commit;  // nullopt: ask on a terminal, else leave uncommitted

@@ -40,7 +40,9 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Calibrate and watch a compass-gateway over CAN (SocketCAN).\n"
       "Exit status: 0 ok; 1 gateway not seen or no answer; 2 usage error; 3 status: the gateway "
-      "reports a fault, calibrate: the calibration failed or was rejected; 4 a command was "
+      "reports a fault, calibrate: the calibration failed or was rejected, adopt: the gateway "
+      "could "
+      "not store it; 4 a command was "
       "refused; 130 interrupted (Ctrl-C; calibrate then aborts the session).",
       "compass-ctl"};
   app.set_version_flag("--version", std::string("compass-ctl ") + CGW_VERSION);
@@ -89,17 +91,24 @@ int main(int argc, char** argv) {
   app.add_flag("--no-color", no_color, "no colours on a terminal (also when NO_COLOR is set)");
   auto* key_opt =
       app.add_option("--key", key,
-                     "access key for CommitCalibration/RevertCalibration (the gateway's "
-                     "calibration.access_key), when one is configured");
+                     "access key for CommitCalibration, RevertCalibration and "
+                     "AdoptMonitorEstimate (the gateway's calibration.access_key), when one is "
+                     "configured");
 
   auto* status = app.add_subcommand(
       "status",
-      "Show the gateway: found or not, sensor, bus, counters, calibration. Exit 0 healthy, 1 not "
-      "seen, 3 fault reported.");
+      "Show the gateway: found or not, sensor, bus, counters, calibration, and the integrity "
+      "report (mount monitor, tilt estimate, magnetic disturbance). Exit 0 healthy (integrity "
+      "warnings are notes), 1 not seen, 3 fault reported.");
   auto* abort = app.add_subcommand(
       "abort", "AbortCalibration: end a running or finished session; what is applied stays.");
   auto* revert = app.add_subcommand(
       "revert", "RevertCalibration: go back to the previous committed calibration (--key).");
+  auto* adopt = app.add_subcommand(
+      "adopt",
+      "AdoptMonitorEstimate: commit the mount monitor's estimate from driving as the new "
+      "calibration (--key; revertible with revert). Exit 0 adopted, 4 refused (the monitor has "
+      "no verdict yet), 3 not stored.");
   auto* declination = app.add_subcommand(
       "declination", "SetDeclination: the magnetic declination for true heading (not persisted).");
   double declination_deg = 0.0;
@@ -129,8 +138,8 @@ int main(int argc, char** argv) {
 
   auto* watch = app.add_subcommand(
       "watch",
-      "Live table of heading, pitch, roll, field, message rates and drop counters (in place on "
-      "a terminal, one block per second otherwise). Ends on Ctrl-C.");
+      "Live table of heading, pitch, roll, field, the integrity report, message rates and drop "
+      "counters (in place on a terminal, one block per second otherwise). Ends on Ctrl-C.");
   double duration_s = 0.0;
   watch->add_option("--duration", duration_s, "stop after S seconds (0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber)
@@ -195,6 +204,7 @@ int main(int argc, char** argv) {
       return ctl::run_simple_command(link, out, can::Opcode::revert_calibration,
                                      common.key.value_or(0));
     }
+    if (*adopt) return ctl::run_adopt(link, out, common);
     if (*declination) {
       return ctl::run_simple_command(link, out, can::Opcode::set_declination,
                                      static_cast<std::int32_t>(std::lround(declination_deg * 100)));
