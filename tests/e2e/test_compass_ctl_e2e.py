@@ -144,6 +144,22 @@ class E2eCtlCalibrate(unittest.TestCase):
         alpha_committed = r["Alpha"]
         self.assertAlmostEqual(alpha_committed, result["alpha_deg"], delta=0.0011)
 
+        # The mount monitor starts on the new calibration with no turning yet: status says so,
+        # and adopt is refused with the monitor's state (the remount e2e adopts a real verdict).
+        rc, out, err = ctl("--json", "status")
+        self.assertEqual(rc, 0, out + err)
+        mount = events(out)[0]["integrity"]["mount"]
+        self.assertEqual(mount["state"], "Unknown", mount)
+        self.assertIn("not enough turning yet", mount["words"])
+        rc, out, err = ctl("adopt")
+        self.assertEqual(rc, 4, out + err)
+        self.assertIn("AdoptMonitorEstimate refused: the mount monitor has no verdict yet", out)
+        self.assertRegex(out,
+                         r"mount: not enough turning yet \(\d+° of the 1440° a verdict needs\)")
+        s, r = gateway_state(c)
+        self.assertEqual(s.named["State"], "Committed")
+        self.assertAlmostEqual(r["Alpha"], alpha_committed, delta=0.0005)
+
         # The report: the figure's panels and the gateway's numbers in its table, and a PNG.
         rep = next(e for e in ev if e["event"] == "report")
         # The frames recorded from the StartCalibration ack until collecting ended are the
@@ -280,7 +296,8 @@ def check_offline_calibration_of_the_log(test, log_path, calibration_file):
 
 
 class E2eCtlStatus(unittest.TestCase):
-    """status: exit 0 healthy, 1 not seen, 3 fault; watch through a pty."""
+    """status: exit 0 healthy, 1 not seen, 3 fault, the integrity lines; adopt refused without a
+    calibration; watch through a pty."""
 
     def setUp(self):
         self.env = Env()
@@ -306,12 +323,19 @@ class E2eCtlStatus(unittest.TestCase):
         self.assertEqual(rc, 0, out + err)
         self.assertIn("healthy", out)
         self.assertIn("sensor:           ok", out)
+        self.assertIn("mount:            not monitored (no calibration with a swing", out)
         rc, out, _ = ctl("--json", "status")
         self.assertEqual(rc, 0)
         j = events(out)[0]
         self.assertEqual(j["health"], "healthy")
         self.assertEqual(j["calibration_state"], "Idle")
         self.assertEqual(j["calibration_file"], "Missing")
+        self.assertEqual(j["integrity"]["mount"]["state"], "NoReference")
+        self.assertFalse(j["integrity"]["disturbance"]["disturbed"])
+        # Nothing to adopt without a calibration: refused, exit 4.
+        rc, out, _ = ctl("adopt")
+        self.assertEqual(rc, 4, out)
+        self.assertIn("no calibration is applied", out)
         # Another node: not seen.
         rc, out, _ = ctl("--node-id", "3", "status", "--timeout", "2")
         self.assertEqual(rc, 1, out)
