@@ -290,6 +290,9 @@ TEST(J1939CtlProfile, IntegrityPagesFillTheViewAndItsDtcsReadInWords) {
         "magnetic field disturbed: heading degraded (SPN 520198 FMI 2)"}) {
     EXPECT_NE(std::find(words.begin(), words.end(), expected), words.end()) << expected;
   }
+  // Notes, as on the native bus (docs/compass-ctl.md "Health and integrity"): status exits 0.
+  EXPECT_TRUE(verdict.faults.empty());
+  EXPECT_EQ(verdict.health, Health::healthy);
 }
 
 }  // namespace

@@ -64,6 +64,16 @@ TEST(CtlWords, ARefusedRetryOfACommandAlreadyTakenIsSuccess) {
                    .success);
 }
 
+TEST(CtlWords, OnlyTheDtcsOfAGatewayThatCannotWorkAreFaults) {
+  EXPECT_TRUE(dtc_is_fault(520192, 9));    // no valid data
+  EXPECT_TRUE(dtc_is_fault(520196, 9));    // CAN frames dropped
+  EXPECT_FALSE(dtc_is_fault(520195, 13));  // no calibration
+  EXPECT_FALSE(dtc_is_fault(520197, 13));  // mount shift suspected
+  EXPECT_FALSE(dtc_is_fault(520197, 2));   // estimates disagree
+  EXPECT_FALSE(dtc_is_fault(520198, 2));   // field disturbed
+  EXPECT_TRUE(dtc_is_fault(520199, 1));    // not one of the gateway's
+}
+
 TEST(CtlWords, AdoptRefusedIsExplainedByTheStateItWasRefusedIn) {
   const auto refused = [](std::optional<CalibrationState> s) {
     return ack_words(Opcode::adopt_monitor_estimate, CommandResult::rejected_in_state, s);

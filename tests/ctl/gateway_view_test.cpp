@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/test_paths.hpp"
+#include "tools/compass-ctl/ctl_profile.hpp"
 #include "tools/compass-ctl/view_text.hpp"
 
 namespace cgw::ctl {
@@ -133,6 +134,11 @@ GatewayView view_of(const Scenario& sc) {
   return v;
 }
 
+// `status`'s verdict on the native bus: the GatewayHealth rule and the integrity notes.
+HealthVerdict native_verdict(const GatewayView& v) {
+  return make_native_profile(can::default_scheme(false, 0))->judge(v, 10.1);
+}
+
 std::vector<Scenario> integrity_scenarios() {
   using can::MountState;
   std::vector<Scenario> out;
@@ -206,11 +212,11 @@ TEST(GatewayView, IntegrityPagesLandInTheirOwnSlots) {
 TEST(GatewayHealthVerdict, IntegrityConditionsAreNotesNotFaults) {
   const auto sc = integrity_scenarios();
   for (std::size_t i = 0; i < 3; ++i) {
-    const auto j = judge(view_of(sc[i]));
+    const auto j = native_verdict(view_of(sc[i]));
     EXPECT_EQ(j.health, Health::healthy) << sc[i].title;
     EXPECT_TRUE(j.notes.empty()) << sc[i].title;
   }
-  const auto j = judge(view_of(sc[3]));
+  const auto j = native_verdict(view_of(sc[3]));
   EXPECT_EQ(j.health, Health::healthy);
   EXPECT_TRUE(j.faults.empty());
   ASSERT_EQ(j.notes.size(), 3u);  // the disturbance once, as the sensor state says it
@@ -222,13 +228,13 @@ TEST(GatewayHealthVerdict, IntegrityConditionsAreNotesNotFaults) {
   // The Disturbance page alone (a GatewayHealth from before the flag was raised) says it too.
   auto page_only = sc[3];
   page_only.sensor = can::SensorState::ok;
-  const auto p = judge(view_of(page_only));
+  const auto p = native_verdict(view_of(page_only));
   ASSERT_EQ(p.notes.size(), 3u);
   EXPECT_EQ(p.notes[2], "magnetic field disturbed: the heading is the measured one, degraded");
   // A real sensor fault next to them is still a fault.
   auto lost = sc[3];
   lost.sensor = can::SensorState::disconnected;
-  EXPECT_EQ(judge(view_of(lost)).health, Health::fault);
+  EXPECT_EQ(native_verdict(view_of(lost)).health, Health::fault);
 }
 
 TEST(GatewayView, StatusWaitsForTheIntegrityPagesOrAnOldGatewaysSilence) {
@@ -251,7 +257,7 @@ TEST(IntegrityScreens, StatusAndWatchMatchTheGoldenFile) {
   std::string status, watch;
   for (const auto& sc : integrity_scenarios()) {
     const GatewayView v = view_of(sc);
-    status += "# " + sc.title + "\n" + render_status(v, judge(v), 10.0, "node 0 on vcan0");
+    status += "# " + sc.title + "\n" + render_status(v, native_verdict(v), 10.0, "node 0 on vcan0");
     watch += "# " + sc.title + "\n" + render_watch(v, 10.1, "node 0 on vcan0");
   }
   expect_golden("integrity_status.golden", status);
@@ -261,7 +267,7 @@ TEST(IntegrityScreens, StatusAndWatchMatchTheGoldenFile) {
 TEST(IntegrityScreens, JsonCarriesThePagesNumbersAndWords) {
   const auto sc = integrity_scenarios();
   const GatewayView v = view_of(sc[3]);
-  const auto j = status_json(v, judge(v), 10.0);
+  const auto j = status_json(v, native_verdict(v), 10.0);
   EXPECT_EQ(j["health"], "healthy");
   EXPECT_EQ(j["notes"].size(), 3u);
   const auto& in = j["integrity"];
@@ -276,7 +282,7 @@ TEST(IntegrityScreens, JsonCarriesThePagesNumbersAndWords) {
   EXPECT_EQ(in["disturbance"]["disturbances"], 3);
   EXPECT_EQ(watch_json(v, 10.1)["integrity"], in) << "watch shows the same object";
   // Not available is null, not a number.
-  const auto none = status_json(view_of(sc[0]), judge(view_of(sc[0])), 10.0);
+  const auto none = status_json(view_of(sc[0]), native_verdict(view_of(sc[0])), 10.0);
   EXPECT_EQ(none["integrity"]["mount"]["state"], "NoReference");
   EXPECT_TRUE(none["integrity"]["mount"]["alpha_deg"].is_null());
   EXPECT_TRUE(none["integrity"]["disturbance"]["heading_sigma_deg"].is_null());

@@ -288,7 +288,25 @@ std::string dtc_words(std::uint32_t spn, std::uint8_t fmi) {
 bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi) {
   using can::j1939::Fault;
   const auto f = can::j1939::fault_of(spn, fmi);
-  return !f || (*f != Fault::no_calibration && *f != Fault::calibration_poor);
+  if (!f) return true;
+  switch (*f) {
+    case Fault::no_calibration:
+    case Fault::calibration_poor:
+    // The integrity conditions: notes, as on the native bus (docs/compass-ctl.md "Health and
+    // integrity").
+    case Fault::mount_shift_suspected:
+    case Fault::estimates_disagree:
+    case Fault::field_disturbed:
+      return false;
+    case Fault::compass_disconnected:
+    case Fault::compass_no_data:
+    case Fault::compass_fault:
+    case Fault::calibration_file_bad:
+    case Fault::calibration_other:
+    case Fault::can_tx_dropping:
+      return true;
+  }
+  return true;
 }
 
 std::string mount_words(const can::CompassIntegrityMountMsg& m,

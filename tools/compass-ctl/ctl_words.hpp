@@ -29,8 +29,9 @@ std::string controller_state_words(can::n2k::ControllerState s);
 // A J1939 DM1 DTC in words: the gateway's own (docs/j1939.md "DTCs") by name, with SPN and FMI.
 std::string dtc_words(std::uint32_t spn, std::uint8_t fmi);
 // Whether an active DTC makes `status` report a fault: all of the gateway's but those about the
-// calibration itself (none, stale, poor: the gateway works, uncompensated or less accurate),
-// and any DTC that is not the gateway's.
+// calibration itself (none, stale, poor: the gateway works, uncompensated or less accurate) and
+// the integrity conditions (mount shift suspected, estimates disagree, field disturbed: notes,
+// as on the native bus), and any DTC that is not the gateway's.
 bool dtc_is_fault(std::uint32_t spn, std::uint8_t fmi);
 
 // The integrity report in words, one line per CompassIntegrity page (what follows "mount:",

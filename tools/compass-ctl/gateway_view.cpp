@@ -113,22 +113,27 @@ HealthVerdict judge(const GatewayView& v) {
       h.calibration_file == can::CalibrationFileState::other_sensor) {
     out.faults.push_back("calibration file: " + calibration_file_words(h.calibration_file));
   }
-  // The integrity conditions are notes: the gateway works as configured, with a heading that is
-  // less accurate than the calibration promised (docs/compass-ctl.md "Health and integrity").
+  out.health = out.faults.empty() ? Health::healthy : Health::fault;
+  return out;
+}
+
+void note_integrity(const GatewayView& v, HealthVerdict& verdict) {
+  if (verdict.health == Health::not_seen) return;
+  // Notes, not faults: the gateway works as configured, with a heading that is less accurate
+  // than the calibration promised (docs/compass-ctl.md "Health and integrity").
   if (v.integrity_mount && v.integrity_mount->state == can::MountState::shift_suspected) {
-    out.notes.push_back(
+    verdict.notes.push_back(
         "mount shift suspected: the committed calibration no longer fits the driving (`compass-ctl "
         "adopt` commits the monitor's estimate)");
   }
   if (v.integrity_tilt && v.integrity_tilt->estimates_disagree) {
-    out.notes.push_back("the magnetic and the tilt-based mount estimates disagree");
+    verdict.notes.push_back("the magnetic and the tilt-based mount estimates disagree");
   }
+  // Said once: GatewayHealth's sensor state FieldDisturbed is already a note of judge().
   if (v.integrity_disturbance && v.integrity_disturbance->disturbed &&
-      h.sensor_state != can::SensorState::field_disturbed) {
-    out.notes.push_back("magnetic field disturbed: the heading is the measured one, degraded");
+      !(v.health && v.health->sensor_state == can::SensorState::field_disturbed)) {
+    verdict.notes.push_back("magnetic field disturbed: the heading is the measured one, degraded");
   }
-  out.health = out.faults.empty() ? Health::healthy : Health::fault;
-  return out;
 }
 
 bool integrity_settled(const GatewayView& v, double now_s) {

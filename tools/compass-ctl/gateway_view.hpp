@@ -78,12 +78,16 @@ struct HealthVerdict {
   std::vector<std::string> faults;  // in words, empty unless fault
   std::vector<std::string> notes;   // shown, but no fault (e.g. J1939's "no calibration" DTC)
 };
-// not_seen until a GatewayHealth arrived. A fault: the sensor not Ok (but FieldDisturbed), the
-// bus passive, off or down, or a calibration file that is corrupt or of another sensor. Notes,
-// no fault: a magnetic disturbance, a suspected mount shift, mount estimates that disagree
-// (the heading is degraded, the gateway is not at fault). (The profiles' own rules are
+// not_seen until a GatewayHealth arrived. A fault: the sensor not Ok (FieldDisturbed is a
+// note: the heading is degraded, the gateway is not at fault), the bus passive, off or down, or a
+// calibration file that is corrupt or of another sensor. (The profiles' own rules are
 // CtlProfile::judge.)
 HealthVerdict judge(const GatewayView& v);
+
+// The native profile's notes from the CompassIntegrity pages: a suspected mount shift, mount
+// estimates that disagree, a disturbed field (not again when GatewayHealth already said
+// FieldDisturbed). Never a fault. (J1939 says the same with its DTCs, notes by dtc_is_fault.)
+void note_integrity(const GatewayView& v, HealthVerdict& verdict);
 
 // The gateway sends every CompassIntegrity page once a second: `status` waits for all three,
 // or this long after the gateway was first seen (a gateway too old to send them).

@@ -122,11 +122,12 @@ class J1939CtlProfile final : public NetworkCtlProfile {
   }
 
   std::vector<std::uint32_t> status_requests() const override {
-    return {j::kPgnGatewayHealth, j::kPgnCalibrationStatus, j::kPgnCalibrationResult, j::kPgnDm1};
+    return {j::kPgnGatewayHealth, j::kPgnCalibrationStatus, j::kPgnCalibrationResult, j::kPgnDm1,
+            j::kPgnCompassIntegrity};
   }
 
-  bool status_complete(const GatewayView& v, double) const override {
-    return v.health && v.status && v.result && v.dm1;
+  bool status_complete(const GatewayView& v, double now_s) const override {
+    return v.health && v.status && v.result && v.dm1 && integrity_settled(v, now_s);
   }
 
   HealthVerdict judge(const GatewayView& v, double) const override {

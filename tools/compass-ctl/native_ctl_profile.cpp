@@ -39,7 +39,11 @@ class NativeCtlProfile final : public CtlProfile {
   bool status_complete(const GatewayView& v, double now_s) const override {
     return v.health && v.status && v.result && integrity_settled(v, now_s);
   }
-  HealthVerdict judge(const GatewayView& v, double) const override { return ctl::judge(v); }
+  HealthVerdict judge(const GatewayView& v, double) const override {
+    HealthVerdict out = ctl::judge(v);
+    note_integrity(v, out);
+    return out;
+  }
   std::string_view awaited() const noexcept override { return "its GatewayHealth"; }
 
  private:
