@@ -100,7 +100,9 @@ HealthVerdict judge(const GatewayView& v) {
   HealthVerdict out;
   if (!v.health) return out;
   const auto& h = *v.health;
-  if (h.sensor_state != can::SensorState::ok) {
+  if (h.sensor_state == can::SensorState::field_disturbed) {
+    out.notes.push_back("sensor: " + sensor_words(h.sensor_state));
+  } else if (h.sensor_state != can::SensorState::ok) {
     out.faults.push_back("sensor: " + sensor_words(h.sensor_state));
   }
   if (h.bus_state == can::BusState::passive || h.bus_state == can::BusState::bus_off ||
@@ -113,6 +115,30 @@ HealthVerdict judge(const GatewayView& v) {
   }
   out.health = out.faults.empty() ? Health::healthy : Health::fault;
   return out;
+}
+
+void note_integrity(const GatewayView& v, HealthVerdict& verdict) {
+  if (verdict.health == Health::not_seen) return;
+  // Notes, not faults: the gateway works as configured, with a heading that is less accurate
+  // than the calibration promised (docs/compass-ctl.md "Health and integrity").
+  if (v.integrity_mount && v.integrity_mount->state == can::MountState::shift_suspected) {
+    verdict.notes.push_back(
+        "mount shift suspected: the committed calibration no longer fits the driving (`compass-ctl "
+        "adopt` commits the monitor's estimate)");
+  }
+  if (v.integrity_tilt && v.integrity_tilt->estimates_disagree) {
+    verdict.notes.push_back("the magnetic and the tilt-based mount estimates disagree");
+  }
+  // Said once: GatewayHealth's sensor state FieldDisturbed is already a note of judge().
+  if (v.integrity_disturbance && v.integrity_disturbance->disturbed &&
+      !(v.health && v.health->sensor_state == can::SensorState::field_disturbed)) {
+    verdict.notes.push_back("magnetic field disturbed: the heading is the measured one, degraded");
+  }
+}
+
+bool integrity_settled(const GatewayView& v, double now_s) {
+  if (v.integrity_mount && v.integrity_tilt && v.integrity_disturbance) return true;
+  return v.first_seen_s && now_s - *v.first_seen_s >= kIntegrityWaitS;
 }
 
 }  // namespace cgw::ctl
