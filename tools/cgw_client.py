@@ -36,6 +36,7 @@ OPCODES = {
     "RevertCalibration": 5,
     "RequestStatus": 6,
     "SetDeclination": 7,
+    "AdoptMonitorEstimate": 8,
 }
 
 

@@ -124,6 +124,25 @@ def wait_heading(client, timeout=10.0, state="Ok"):
                            and d.values.get("Heading") is not None, timeout)
 
 
+def run_calibration(test, client, start_timeout_s=60, wait_s=60):
+    """StartCalibration -> Collecting with rising progress -> Ready; returns (statuses, result)."""
+    test.assertEqual(client.command("StartCalibration", start_timeout_s), "Ok")
+    statuses = []
+    deadline = time.monotonic() + wait_s
+    result = None
+    while time.monotonic() < deadline:
+        d = client.receive(0.5)
+        if d is None:
+            continue
+        if d.name == "CalibrationStatus":
+            statuses.append(d)
+            if d.named.get("State") in ("Ready", "Failed"):
+                break
+    result = client.wait_for(lambda d: d.name == "CalibrationResult"
+                             and d.values.get("Alpha") is not None, 5)
+    return statuses, result
+
+
 def truth_between(rows, t0, t1, key):
     return [float(r[key]) for r in rows if t0 <= float(r["t_s"]) <= t1]
 

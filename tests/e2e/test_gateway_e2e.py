@@ -21,7 +21,7 @@ import can  # python3-can (Debian), as tools/cgw_client.py uses it
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness  # noqa: E402
-from harness import Env, angle_diff_deg, mean, wait_heading  # noqa: E402
+from harness import Env, angle_diff_deg, mean, run_calibration, wait_heading  # noqa: E402
 
 ALPHA, BETA = 3.0, -2.0  # injected misalignment, degrees
 NOISE_UT = 0.05
@@ -32,25 +32,6 @@ def field_sim_args(script, extra=()):
     return (["--protocol", "hmr3000", "--sentences", "xdr", "--rate", "10", "--seed", "7",
              "--alpha", str(ALPHA), "--beta", str(BETA), "--noise-uT", str(NOISE_UT),
              "--script", script] + FIELD + list(extra))
-
-
-def run_calibration(test, client, start_timeout_s=60, wait_s=60):
-    """StartCalibration -> Collecting with rising progress -> Ready; returns (statuses, result)."""
-    test.assertEqual(client.command("StartCalibration", start_timeout_s), "Ok")
-    statuses = []
-    deadline = time.monotonic() + wait_s
-    result = None
-    while time.monotonic() < deadline:
-        d = client.receive(0.5)
-        if d is None:
-            continue
-        if d.name == "CalibrationStatus":
-            statuses.append(d)
-            if d.named.get("State") in ("Ready", "Failed"):
-                break
-    result = client.wait_for(lambda d: d.name == "CalibrationResult"
-                             and d.values.get("Alpha") is not None, 5)
-    return statuses, result
 
 
 class E2eCalibration(unittest.TestCase):
