@@ -50,3 +50,12 @@ foreach(scenario E2eCtlNmea2000 E2eCtlJ1939)
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e_ctl_profiles} -v ${scenario} TIMEOUT 300 LABELS e2e)
 endforeach()
+
+# The integrity monitors end to end (issue 15): circling after a swing, a 2 deg remount,
+# ShiftSuspected with the new angles, AdoptMonitorEstimate and the heading against the truth;
+# `disturb 5 3`: the flag, SensorState FieldDisturbed and HeadingSigma rising and falling.
+set(_e2e_integrity ${CMAKE_CURRENT_SOURCE_DIR}/test_integrity_e2e.py)
+foreach(scenario E2eIntegrityRemount E2eIntegrityDisturbance)
+  cgw_add_vcan_script_test(e2e_${scenario}
+    COMMAND /usr/bin/python3 -u ${_e2e_integrity} -v ${scenario} TIMEOUT 400 LABELS e2e)
+endforeach()
