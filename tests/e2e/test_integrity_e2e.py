@@ -10,8 +10,11 @@ delay over realistic drives, the estimate against its sigma over 1,000 drives) a
 unit test's (calib_mount_monitor_monte_carlo_test, docs/calibration.md). Here the carrier circles
 on level ground, like a car park's roundabout, far faster than ordinary driving turns (`drive`
 averages ~2.4 deg/s, which would need half an hour of wall time for a verdict): the monitor gates
-the turn rate in the GATEWAY's clock (wall time, 3..90 deg/s), so 72 deg/s gives a block of
-360 deg in 5 s.
+the turn rate in the GATEWAY's clock (wall time, 3..90 deg/s), so 60 deg/s gives a block of
+360 deg in 6 s. Not exercised here: grades, banking and vibration (the Monte Carlo's drives have
+them), a device reporting its tilt, hard iron (the in-plane iron correction is off by default).
+The sensor noise is low (0.05 uT), so the window's sigma is about the wire's 0.01 deg step: the
+sigma check is bounded by that resolution, the heading check (< 0.1 deg) is not.
 
 Run inside tools/vcan-run (CTest does that: label vcan); the class name selects the scenario.
 """
@@ -103,8 +106,12 @@ class E2eIntegrityRemount(unittest.TestCase):
     NEW_ALPHA, NEW_BETA = 4.6, -0.8
     T_CIRCLE = 24.0      # commit before this (the swing ends at 20 s)
     BEFORE_TURNS = 5     # blocks before the remount: the monitor needs 4 for a verdict
-    AFTER_TURNS = 14     # after it: the straddling block must leave the 12-block window
-    TURN_S = 5.0         # 72 deg/s
+    # After it: 13 full blocks more than the one straddling the remount. That block mixes both
+    # mounts; when the alarm's change point keeps it, it biases the estimate until it leaves the
+    # window of 12 blocks. Which blocks the cut keeps depends on the block phase at the remount
+    # (here it was cut off), so the test does not rely on it.
+    AFTER_TURNS = 14
+    TURN_S = 6.0         # 60 deg/s: a stall of the gateway up to 0.5 s stays under 90 deg/s
     HOLD_S = 6.0         # at each heading after the adoption
 
     def setUp(self):
@@ -117,9 +124,9 @@ class E2eIntegrityRemount(unittest.TestCase):
     def script(self):
         before = 360 * self.BEFORE_TURNS
         after = 360 * self.AFTER_TURNS
-        # `wait` keeps the heading (a `hold` would jump). After the circling the carrier stands
-        # still at four headings: the heading error of a tilt shows most at E/W (alpha) or N/S
-        # (beta).
+        # `wait` keeps the heading (a `hold` would jump, a turn rate the gate drops). After the
+        # circling the carrier stands still at 0 deg (adoption there), then at 90, 180, 270 and
+        # 45 deg: the heading error of a tilt shows most at E/W (alpha) or N/S (beta).
         return (f"hold 0 4; rotate 360 16; wait {self.T_CIRCLE - 20}; "
                 f"rotate {before} {self.TURN_S * self.BEFORE_TURNS}; wait 2; "
                 f"remount {self.NEW_ALPHA} {self.NEW_BETA}; "
