@@ -178,6 +178,9 @@ class E2eIntegrityRemount(unittest.TestCase):
         first = shift[0]
         print(f"ShiftSuspected {tl.t(first) - t_remount:.1f} s after the remount: alpha "
               f"{first['MountAlpha']:.2f} beta {first['MountBeta']:.2f} deg")
+        # A 2 deg shift is tens of sigmas of one block: the block straddling the remount or the
+        # next one raises the alarm (the CUSUM needs no accumulation here).
+        self.assertLess(tl.t(first) - t_remount, 2 * self.TURN_S + 2.0)
         self.assertEqual(after_mount[-1].named["MountState"], "ShiftSuspected")
 
         # The estimate at the end of the circling, against the injected angles. k = 3: the
@@ -190,7 +193,7 @@ class E2eIntegrityRemount(unittest.TestCase):
               f"{sb:.2f} (truth {self.NEW_BETA}) deg, window {last['WindowTurning']:.0f} deg")
         self.assertLessEqual(abs(a - self.NEW_ALPHA), 3 * sa + 0.005)
         self.assertLessEqual(abs(b - self.NEW_BETA), 3 * sb + 0.005)
-        # Sigma not absurd: the plane fit's formula gives about 0.006 deg for the window's ~1,000
+        # Sigma not absurd: the plane fit's formula gives about 0.005 deg for the window's ~1,400
         # samples of 0.05 uT noise on R = 20 uT (the wire rounds it to 0.01).
         for s in (sa, sb):
             self.assertLessEqual(s, 0.05)
