@@ -458,7 +458,7 @@ class E2eJ1939DataAndDbc(unittest.TestCase):
         self.assertTrue(after_global)
         self.assertLessEqual({f.pgn for f in after_global},
                              {PGN_VDS, PGN_SSI, PGN_DM1, PGN_TP_CM, PGN_TP_DT, 0xFF40, 0xFF41,
-                              0xFF42, 0xFF45, 0xFF47, 0xFF48, 0xFF49})
+                              0xFF42, 0xFF45, 0xFF47, 0xFF48, 0xFF49, 0xFF4A})
         self._ok = True
 
     def test_no_stale_sample_is_repeated(self):
