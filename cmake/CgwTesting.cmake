@@ -27,6 +27,20 @@ endif()
 
 set(CGW_GTEST_LIBS GTest::gmock GTest::gtest GTest::gtest_main)
 
+# Test executables are unity builds (CMake UNITY_BUILD, 8 sources per translation unit): every test
+# source includes GoogleTest/gmock and most include Eigen, Asio or spdlog, and parsing those again
+# for each file was most of a test object's compile time (eight calib test files: 48 CPU-s apart,
+# 19 CPU-s as one unit; docs/testing.md). Each test file keeps its helpers in a namespace of its
+# own (`namespace <file> { namespace { ... } }`) where a sibling file has a helper of the same
+# name, so that the files still compile together and apart. The product's libraries are not
+# unity builds: the Release trees and the package compile them as a packager would.
+set(CGW_TEST_UNITY_BATCH 8 CACHE STRING "Sources per unity translation unit of a test executable")
+
+# One CTest test per GoogleTest case (the default: a failing case is named, `ctest -R` selects
+# cases) or one per executable (OFF): where starting a process is dear (ASan's shadow memory, the
+# arm64 tests under qemu-aarch64-static) CI runs each executable once instead of a thousand times.
+option(CGW_CTEST_PER_CASE "One CTest test per GoogleTest case (OFF: one per test executable)" ON)
+
 # Test executables are part of `all` unless CGW_TESTS_IN_ALL is OFF (the arm64 cross tree, whose
 # `all` is what the package needs; its CI stage builds the unit-tests-<module> targets below).
 option(CGW_TESTS_IN_ALL "Build the test executables with the default target" ON)
@@ -47,6 +61,7 @@ function(_cgw_group_test_target name)
   endif()
   set_property(GLOBAL APPEND PROPERTY CGW_UNIT_TEST_MODULES ${module})
   set_property(GLOBAL APPEND PROPERTY CGW_UNIT_TESTS_${module} ${name})
+  set(_cgw_module ${module} PARENT_SCOPE)
 endfunction()
 
 function(_cgw_note_vcan_targets)
@@ -85,13 +100,22 @@ function(cgw_add_unit_test name)
     message(FATAL_ERROR "cgw_add_unit_test(${name}): unknown arguments: ${A_UNPARSED_ARGUMENTS}")
   endif()
   add_executable(${name} ${A_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                                           UNITY_BUILD_BATCH_SIZE ${CGW_TEST_UNITY_BATCH})
   _cgw_group_test_target(${name})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # The paths come from cgw_test_paths at link time, not as -D: see tests/support/test_paths.hpp.
   target_link_libraries(${name} PRIVATE cgw_test_paths)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS unit TIMEOUT 300)
+  if(CGW_CTEST_PER_CASE)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS unit TIMEOUT 300)
+  else()
+    # Here a test can carry two labels: `unit` and `unit-<module>` (what tools/cross-test-arm64
+    # selects, since only some modules' executables are built there).
+    add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+    set_tests_properties(${name} PROPERTIES LABELS "unit;unit-${_cgw_module}" TIMEOUT 600)
+  endif()
 endfunction()
 
 # cgw_add_vcan_test(<name> SOURCES <src>... [LIBS <lib>...] [IFACES n] [TIMEOUT s])
@@ -108,6 +132,8 @@ function(cgw_add_vcan_test name)
     set(A_TIMEOUT 300)
   endif()
   add_executable(${name} ${A_SOURCES})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON
+                                           UNITY_BUILD_BATCH_SIZE ${CGW_TEST_UNITY_BATCH})
   target_link_libraries(${name} PRIVATE ${A_LIBS} ${CGW_GTEST_LIBS} cgw::warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # The paths come from cgw_test_paths at link time, not as -D: see tests/support/test_paths.hpp.

@@ -10,6 +10,9 @@
 #include "tools/compass-ctl/ctl_profile.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace adoption_test {
 namespace {
 
 using can::Opcode;
@@ -80,4 +83,6 @@ TEST(Adoption, AdoptMonitorEstimateFramedByEachProfileWithTheKey) {
 }
 
 }  // namespace
+}  // namespace adoption_test
+
 }  // namespace cgw::ctl

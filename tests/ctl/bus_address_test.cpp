@@ -8,6 +8,9 @@
 #include "can/netmgmt/iso_name.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace bus_address_test {
 namespace {
 
 namespace nm = can::netmgmt;
@@ -121,4 +124,6 @@ TEST(BusAddress, ToolMovesWhenALowerNameTakesItsAddressSkippingTheGateways) {
 }
 
 }  // namespace
+}  // namespace bus_address_test
+
 }  // namespace cgw::ctl

@@ -8,6 +8,9 @@
 #include "can/messages.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace command_exchange_test {
 namespace {
 
 using can::CommandResult;
@@ -100,4 +103,6 @@ TEST(CommandExchange, SequenceNumbersSkipTheNotAvailableValue) {
 }
 
 }  // namespace
+}  // namespace command_exchange_test
+
 }  // namespace cgw::ctl

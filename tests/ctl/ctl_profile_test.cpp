@@ -21,6 +21,9 @@
 #include "tools/compass-ctl/command_exchange.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace ctl_profile_test {
 namespace {
 
 using can::CommandResult;
@@ -296,4 +299,6 @@ TEST(J1939CtlProfile, IntegrityPagesFillTheViewAndItsDtcsReadInWords) {
 }
 
 }  // namespace
+}  // namespace ctl_profile_test
+
 }  // namespace cgw::ctl

@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace ctl_words_test {
 namespace {
 
 using can::CalibrationState;
@@ -197,4 +200,6 @@ TEST(CtlWords, MagneticFieldDisturbedOrAsCalibrated) {
 }
 
 }  // namespace
+}  // namespace ctl_words_test
+
 }  // namespace cgw::ctl

@@ -14,6 +14,9 @@
 #include "tools/compass-ctl/view_text.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace gateway_view_test {
 namespace {
 
 TEST(GatewayView, FoldsInTheNodesMessagesAndIgnoresOtherNodes) {
@@ -291,4 +294,6 @@ TEST(IntegrityScreens, JsonCarriesThePagesNumbersAndWords) {
 }
 
 }  // namespace
+}  // namespace gateway_view_test
+
 }  // namespace cgw::ctl

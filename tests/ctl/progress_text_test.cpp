@@ -12,6 +12,9 @@
 #include "tests/support/test_paths.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace progress_text_test {
 namespace {
 
 std::string read_file(const std::string& path) {
@@ -125,4 +128,6 @@ TEST(ProgressScreen, ShowsBarCoverageAdviceAndRedrawsInPlace) {
 }
 
 }  // namespace
+}  // namespace progress_text_test
+
 }  // namespace cgw::ctl

@@ -8,6 +8,9 @@
 #include "tests/calib/swing_simulator.hpp"
 
 namespace cgw::ctl {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace session_report_test {
 namespace {
 
 std::vector<calib::CalibrationSample> recorded_swing() {
@@ -63,4 +66,6 @@ TEST(SessionReport, HtmlIsOneFileWithTheSvgInline) {
 }
 
 }  // namespace
+}  // namespace session_report_test
+
 }  // namespace cgw::ctl

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 namespace cgw::gateway {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace field_preference_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -58,4 +61,6 @@ TEST(FieldPreference, ResetForgetsTheFieldSamplesOfTheLastConnection) {
 }
 
 }  // namespace
+}  // namespace field_preference_test
+
 }  // namespace cgw::gateway

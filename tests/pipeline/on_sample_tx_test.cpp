@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace on_sample_tx_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -109,3 +112,5 @@ TEST(OnSampleTx, TheBurstToleranceDoesNotRaiseTheLongRunRate) {
 }
 
 }  // namespace
+
+}  // namespace on_sample_tx_test

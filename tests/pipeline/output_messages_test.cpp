@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace output_messages_test {
 namespace {
 
 using cgw::can::SensorState;
@@ -95,3 +98,5 @@ TEST(OutputMessages, LevelAssumedIsCarried) {
 }
 
 }  // namespace
+
+}  // namespace output_messages_test

@@ -8,6 +8,9 @@
 
 #include <gtest/gtest.h>
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace rate_of_turn_test {
 namespace {
 
 using cgw::gateway::RateOfTurn;
@@ -99,3 +102,5 @@ TEST(RateOfTurn, NoiseFallsAsTheHeaderStates) {
 }
 
 }  // namespace
+
+}  // namespace rate_of_turn_test

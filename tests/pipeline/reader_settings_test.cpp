@@ -12,6 +12,9 @@
 #include "tests/serial/test_pty.hpp"
 
 namespace cgw::gateway {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace reader_settings_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -43,4 +46,6 @@ TEST(ReaderSettings, TheLongestAcceptedInitSequenceIsAValidReaderConfig) {
 }
 
 }  // namespace
+}  // namespace reader_settings_test
+
 }  // namespace cgw::gateway

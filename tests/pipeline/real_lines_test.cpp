@@ -17,6 +17,9 @@
 #include "tests/serial/log_lines.hpp"
 
 namespace cgw::gateway {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace real_lines_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -268,4 +271,6 @@ TEST(RealLinesPublished, NotAvailableIsNotOkWhateverTheLinkSays) {
 }
 
 }  // namespace
+}  // namespace real_lines_test
+
 }  // namespace cgw::gateway

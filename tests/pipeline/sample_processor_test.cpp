@@ -8,6 +8,9 @@
 #include "calib/attitude.hpp"
 #include "calib/misalignment.hpp"
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace sample_processor_test {
 namespace {
 
 using cgw::calib::CommittedCalibration;
@@ -138,3 +141,5 @@ TEST(SampleProcessor, DeviceAlarmsMakeTheirValuesNotAvailable) {
 }
 
 }  // namespace
+
+}  // namespace sample_processor_test

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 namespace cgw::gateway {
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace sensor_mode_keeper_test {
 namespace {
 
 using serial::LinkState;
@@ -117,4 +120,6 @@ TEST(SensorModeKeeper, NothingIsWrittenBeforeTheDeviceIsSeenStreaming) {
 }
 
 }  // namespace
+}  // namespace sensor_mode_keeper_test
+
 }  // namespace cgw::gateway

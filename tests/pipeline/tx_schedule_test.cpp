@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace tx_schedule_test {
 namespace {
 
 using cgw::can::MessageKind;
@@ -62,3 +65,5 @@ TEST(TxSchedule, DueListIsInTableOrder) {
 }
 
 }  // namespace
+
+}  // namespace tx_schedule_test

@@ -6,6 +6,9 @@
 
 #include "gateway/profiles/network_profile.hpp"
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace command_budget_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -69,3 +72,5 @@ TEST(CommandBudget, RateZeroMeansUnlimited) {
 }
 
 }  // namespace
+
+}  // namespace command_budget_test

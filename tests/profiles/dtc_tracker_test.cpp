@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace dtc_tracker_test {
 namespace {
 
 using cgw::gateway::profiles::DtcTracker;
@@ -62,3 +65,5 @@ TEST(DtcTracker, EveryFaultHasItsOwnProprietaryCode) {
 }
 
 }  // namespace
+
+}  // namespace dtc_tracker_test

@@ -15,6 +15,9 @@
 #include "can/j1939/native_payloads.hpp"
 #include "can/j1939/standard_pgns.hpp"
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace j1939_profile_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -679,3 +682,5 @@ TEST_F(J1939ProfileTest, NoIntegrityFrameBeforeTheClaimStands) {
 }
 
 }  // namespace
+
+}  // namespace j1939_profile_test

@@ -9,6 +9,9 @@
 
 #include "can/messages.hpp"
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace native_profile_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -526,3 +529,5 @@ TEST(NativeProfile, ADisturbedSampleSendsItsHeadingAsFieldDisturbed) {
   }
   EXPECT_TRUE(health_seen);
 }
+
+}  // namespace native_profile_test

@@ -12,6 +12,9 @@
 #include "can/nmea2000/proprietary.hpp"
 #include "can/nmea2000/standard_pgns.hpp"
 
+// A namespace of its own: this file is compiled in a unity build with its siblings
+// (cmake/CgwTesting.cmake), whose helpers may share its names.
+namespace nmea2000_profile_test {
 namespace {
 
 using namespace std::chrono_literals;
@@ -590,3 +593,5 @@ TEST_F(Nmea2000ProfileTest, OnTheScheduleADisturbedHeadingIsWithheldToo) {
 }
 
 }  // namespace
+
+}  // namespace nmea2000_profile_test
