@@ -55,5 +55,11 @@ if(CGW_SANITIZERS)
   message(STATUS "Sanitizers: ${CGW_SANITIZERS}")
   add_compile_options(-fsanitize=${CGW_SANITIZERS} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
+  # A sanitizer tree is for finding bugs, not for speed: -O1 is what the sanitizers' authors
+  # recommend (good reports, no inlining that hides frames) and line tables (-g1) are all a report
+  # needs. Against RelWithDebInfo's -O2 -g it halves the compile time of an Eigen-heavy unit
+  # (eight calib test files with UBSan: 46 CPU-s at -O2 -g, 22 at -O1 -g1). Added after the build
+  # type's flags, so it wins; an explicit Debug tree keeps its -O0 -g.
+  add_compile_options($<$<NOT:$<CONFIG:Debug>>:-O1> $<$<NOT:$<CONFIG:Debug>>:-g1>)
   add_link_options(-fsanitize=${CGW_SANITIZERS})
 endif()

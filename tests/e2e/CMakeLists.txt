@@ -59,3 +59,10 @@ foreach(scenario E2eIntegrityRemount E2eIntegrityDisturbance)
   cgw_add_vcan_script_test(e2e_${scenario}
     COMMAND /usr/bin/python3 -u ${_e2e_integrity} -v ${scenario} TIMEOUT 400 LABELS e2e)
 endforeach()
+
+# The longest scenario (about 3 minutes of real time, most of it waiting for the circling) starts
+# first, so that a parallel run (tools/test-all runs the vcan tests three at a time) does not end
+# with it alone. CTest orders by its cost data, which a fresh clone does not have yet.
+if(TEST e2e_E2eIntegrityRemount)
+  set_tests_properties(e2e_E2eIntegrityRemount PROPERTIES COST 1000)
+endif()

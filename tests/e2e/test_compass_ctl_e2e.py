@@ -271,7 +271,15 @@ def check_offline_calibration_of_the_log(test, log_path, calibration_file):
         lines = f.read().splitlines()
     start = next(i for i, line in enumerate(lines)
                  if re.search(r" 540#01[0-9A-F]{2}00", line))
-    raw = [line for line in lines[start + 1:] if " 520#" in line][:payload["samples"]]
+    # A CompassFieldRaw sent at the nominal period without a fresh sample says "not available"
+    # (0x7FFF in X, Y and Z): not a session sample, and compass-calibrate skips it too. On a busy
+    # machine (the suite next to a build) such a frame falls inside the session now and then.
+    def is_sample(line):
+        data = line.split("#", 1)[1]
+        return all(data[i:i + 4].upper() != "FF7F" for i in (0, 4, 8))
+
+    raw = [line for line in lines[start + 1:]
+           if " 520#" in line and is_sample(line)][:payload["samples"]]
     test.assertEqual(len(raw), payload["samples"])
     same = log_path + ".session"
     with open(same, "w") as f:
