@@ -90,12 +90,12 @@ function(cgw_add_test_group_targets)
   add_custom_target(vcan-tests DEPENDS ${vcan} ${programs})
 endfunction()
 
-# cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...])
+# cgw_add_unit_test(<name> SOURCES <src>... [LIBS <lib>...] [SHARDS n])
 # Every discovered case gets the label `unit` (gtest_discover_tests splits a list value of
 # PROPERTIES into separate properties, so a second label cannot be passed this way; select
 # module tests with `ctest -R`).
 function(cgw_add_unit_test name)
-  cmake_parse_arguments(A "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(A "" "SHARDS" "SOURCES;LIBS" ${ARGN})
   if(A_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "cgw_add_unit_test(${name}): unknown arguments: ${A_UNPARSED_ARGUMENTS}")
   endif()
@@ -113,8 +113,19 @@ function(cgw_add_unit_test name)
   else()
     # Here a test can carry two labels: `unit` and `unit-<module>` (what tools/cross-test-arm64
     # selects, since only some modules' executables are built there).
-    add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
-    set_tests_properties(${name} PROPERTIES LABELS "unit;unit-${_cgw_module}" TIMEOUT 600)
+    # SHARDS n: a long executable runs as n CTest tests (GoogleTest's own sharding, every case in
+    # exactly one shard), so that they run side by side.
+    if(A_SHARDS)
+      math(EXPR last "${A_SHARDS} - 1")
+      foreach(i RANGE ${last})
+        add_test(NAME ${name}/shard${i} COMMAND ${name} --gtest_color=no)
+        set_tests_properties(${name}/shard${i} PROPERTIES LABELS "unit;unit-${_cgw_module}"
+          TIMEOUT 600 ENVIRONMENT "GTEST_TOTAL_SHARDS=${A_SHARDS};GTEST_SHARD_INDEX=${i}")
+      endforeach()
+    else()
+      add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+      set_tests_properties(${name} PROPERTIES LABELS "unit;unit-${_cgw_module}" TIMEOUT 600)
+    endif()
   endif()
 endfunction()
 
