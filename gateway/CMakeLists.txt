@@ -46,6 +46,7 @@ add_library(cgw_gateway STATIC
   pipeline/output_messages.cpp
   pipeline/rate_of_turn.cpp
   pipeline/reader_settings.cpp
+  pipeline/sample_cadence.cpp
   pipeline/sample_processor.cpp
   pipeline/sample_tilt.cpp
   pipeline/sensor_mode_keeper.cpp

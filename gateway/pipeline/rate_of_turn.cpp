@@ -4,8 +4,11 @@
 
 namespace cgw::gateway {
 
-void RateOfTurn::add(double heading_deg, Clock::time_point t) noexcept {
+void RateOfTurn::add(double heading_deg, Clock::time_point arrival) noexcept {
   if (!std::isfinite(heading_deg)) return;
+  const auto stamped = cadence_.stamp(arrival);
+  if (!stamped) return;  // out of order
+  const Clock::time_point t = *stamped;
   double unwrapped = heading_deg;
   if (count_ > 0) {
     const Point& last = ring_[head_];

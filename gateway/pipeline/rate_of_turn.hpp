@@ -1,5 +1,5 @@
 // Rate of turn from the heading stream, for NMEA 2000 PGN 127251 (and any profile that wants
-// it). Pure: fed with (heading, sample time), asked for the rate at a time.
+// it). Pure: fed with (heading, arrival time of its line), asked for the rate at a time.
 //
 // How: headings are unwrapped across 0/360 (each step taken as the shortest turn, so up to
 // ±180° between two samples) and the rate is the least-squares slope of unwrapped heading over
@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <optional>
 
+#include "gateway/pipeline/sample_cadence.hpp"
+
 namespace cgw::gateway {
 
 class RateOfTurn {
@@ -24,13 +26,17 @@ class RateOfTurn {
   static constexpr std::size_t kCapacity = 256;  // samples kept: 0.5 s at up to 500 Hz
 
   explicit RateOfTurn(Clock::duration window = std::chrono::milliseconds(500)) noexcept
-      : window_(window) {}
+      : window_(window), cadence_(2 * window) {}
 
-  // A heading of the carrier at `t` (any reference, but always the same one).
-  void add(double heading_deg, Clock::time_point t) noexcept;
+  // A heading of the carrier whose line arrived at `arrival` (any reference, but always the same
+  // one).
+  void add(double heading_deg, Clock::time_point arrival) noexcept;
 
   // Forget everything (the heading reference changed, the sensor was lost).
-  void reset() noexcept { count_ = 0; }
+  void reset() noexcept {
+    count_ = 0;
+    cadence_.reset();
+  }
 
   // The rate over the samples within the window ending at `now`.
   std::optional<double> rate_deg_s(Clock::time_point now) const noexcept;
@@ -39,10 +45,11 @@ class RateOfTurn {
 
  private:
   struct Point {
-    Clock::time_point t;
+    Clock::time_point t;  // the sample time, as the cadence recovered it
     double unwrapped_deg;
   };
   Clock::duration window_;
+  SampleCadence cadence_;
   std::array<Point, kCapacity> ring_{};
   std::size_t head_ = 0;  // index of the newest
   std::size_t count_ = 0;

@@ -2,7 +2,7 @@
 # and the [serial] settings as the reader gets them (one pty test, host only).
 cgw_add_unit_test(pipeline_test
   SOURCES sample_processor_test.cpp output_messages_test.cpp tx_schedule_test.cpp
-          rate_of_turn_test.cpp
+          rate_of_turn_test.cpp sample_cadence_test.cpp
           field_preference_test.cpp sensor_mode_keeper_test.cpp reader_settings_test.cpp
           real_lines_test.cpp on_sample_tx_test.cpp
           ${PROJECT_SOURCE_DIR}/tests/serial/test_pty.cpp

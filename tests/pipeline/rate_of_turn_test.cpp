@@ -1,10 +1,12 @@
 // Rate of turn from the heading stream (gateway/pipeline/rate_of_turn.hpp): exact for a steady
 // turn across 0/360 in both directions, unknown without two samples in the window, the lag of a
-// rate step, and the noise reduction the header states.
+// rate step, the noise reduction the header states, and the true rate through a gateway's stalls.
 #include "gateway/pipeline/rate_of_turn.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +101,61 @@ TEST(RateOfTurn, NoiseFallsAsTheHeaderStates) {
   const double sigma = std::sqrt(sum2 / n);
   // The slope over 5 samples spanning 0.4 s: sigma/sqrt(sum (t - mean)^2) = 0.1/sqrt(0.1).
   EXPECT_NEAR(sigma, 0.1 / std::sqrt(0.1), 0.03);
+}
+
+TEST(RateOfTurn, QueuedLinesAfterAStallAreNotAHugeRate_CiE2eN2kCanboatjs477DegS) {
+  // The bug: e2e_E2eN2kCanboatjs (cold CI, two UML tests and two builds beside the gateway) saw
+  // 127251 at 477 deg/s in a steady 10 deg/s turn, and the median off by 1.2 deg/s: the slope was
+  // over arrival times, and after a stall the queued lines arrive within a millisecond. Here a
+  // 10 Hz turn at 10 deg/s with a stall of 150..450 ms every 2 s, the queued lines arriving 1 ms
+  // apart at its end, and the rate asked after every line: always the true rate.
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> stall_ms(150, 450);
+  RateOfTurn r(500ms);
+  RateOfTurn::Clock::time_point busy_until{}, last_arrival{};
+  int asked = 0;
+  for (int k = 0; k < 600; ++k) {
+    const auto sample = t0 + k * 100ms;
+    if (k % 20 == 10) busy_until = sample + std::chrono::milliseconds(stall_ms(rng));
+    auto arrival = sample;
+    if (arrival < busy_until) arrival = busy_until + (k % 20 - 10) * 1ms;
+    arrival = std::max(arrival, last_arrival);  // a line is never read before the one before it
+    last_arrival = arrival;
+    r.add(wrap(10.0 * k * 0.1), arrival);
+    if (const auto rate = r.rate_deg_s(arrival)) {
+      EXPECT_NEAR(*rate, 10.0, 1e-6) << k;
+      ++asked;
+    }
+  }
+  EXPECT_GT(asked, 550);
+}
+
+TEST(RateOfTurn, CloseToTheTruthUnderRandomDelaysAndStalls) {
+  // 10 Hz at 10 deg/s for 2,000 s; every line delayed (exponential, mean 10 ms) and 2 % of the
+  // lines start a stall of 100..450 ms. Timed by arrival, the same stream gave a median error of
+  // 0.20 deg/s, 95th percentile 6.3 and a maximum of 985 deg/s; from the recovered sample times
+  // 0.11, 0.78 and 58.
+  std::mt19937 rng(5);
+  std::exponential_distribution<double> delay_ms(1.0 / 10.0);
+  std::bernoulli_distribution stalls(0.02);
+  std::uniform_int_distribution<int> stall_ms(100, 450);
+  RateOfTurn r(500ms);
+  RateOfTurn::Clock::time_point busy_until{}, last_arrival{};
+  std::vector<double> err;
+  for (int k = 0; k < 20000; ++k) {
+    const auto sample = t0 + k * 100ms;
+    if (stalls(rng)) busy_until = sample + std::chrono::milliseconds(stall_ms(rng));
+    auto arrival = sample + std::chrono::microseconds(static_cast<long>(delay_ms(rng) * 1000));
+    arrival = std::max({arrival, busy_until, last_arrival});
+    last_arrival = arrival;
+    r.add(wrap(10.0 * k * 0.1), arrival);
+    if (const auto rate = r.rate_deg_s(arrival)) err.push_back(std::fabs(*rate - 10.0));
+  }
+  ASSERT_GT(err.size(), 19000u);
+  std::sort(err.begin(), err.end());
+  EXPECT_LT(err[err.size() / 2], 0.15);
+  EXPECT_LT(err[err.size() * 95 / 100], 1.0);
+  EXPECT_LT(err[err.size() * 99 / 100], 4.0);
 }
 
 }  // namespace
