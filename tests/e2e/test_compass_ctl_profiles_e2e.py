@@ -23,8 +23,11 @@ import harness  # noqa: E402
 ALPHA, BETA = 3.0, -2.0  # injected misalignment, degrees
 FIELD = ["--horizontal", "20", "--vertical", "45"]
 CTL = os.path.join(harness.BIN, "compass-ctl")
-# The rotation starts after the hold; status and discovery are done by then.
-SCRIPT = "hold 0 10; rotate 360 16; hold 0 300"
+# The rotation starts after the hold; status and discovery are done by then. It goes on a quarter
+# turn past the circle (at the same 22.5 deg/s): under load in CI, compass-ctl's discovery and
+# address claim put its StartCalibration 2.3 s after CALIBRATE_AT_S, the session began 30 deg into
+# the turn and never saw a full circle (both classes failed with reason Timeout at 340 deg).
+SCRIPT = "hold 0 10; rotate 450 20; hold 90 300"
 CALIBRATE_AT_S = 9.0
 
 
