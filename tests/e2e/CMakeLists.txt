@@ -61,7 +61,7 @@ foreach(scenario E2eIntegrityRemount E2eIntegrityDisturbance)
 endforeach()
 
 # The longest scenario (about 3 minutes of real time, most of it waiting for the circling) starts
-# first, so that a parallel run (tools/test-all runs the vcan tests three at a time) does not end
+# first, so that a parallel run (tools/test-all runs the vcan tests one per CPU) does not end
 # with it alone. CTest orders by its cost data, which a fresh clone does not have yet.
 if(TEST e2e_E2eIntegrityRemount)
   set_tests_properties(e2e_E2eIntegrityRemount PROPERTIES COST 1000)

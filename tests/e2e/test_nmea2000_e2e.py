@@ -724,10 +724,31 @@ class E2eN2kAddressClaim(unittest.TestCase):
         self.assertEqual(len(answered), 1, "the global request was not answered by one "
                                            "cannot-claim")
         self.assertLess(answered[0], 0.3)
-        # Nothing but address claims and the one request on the bus: no 127250, no data at all.
-        other = sorted({parse_id(cid)[1] for _, cid, _, _ in raw} - {60928, 59904})
-        self.assertEqual(other, [], "frames other than claims while no address is held")
-        self.assertEqual(frames_of_pgn(raw, 127250), [])
+        # Nothing but address claims and the one request on the bus while no address is held.
+        # A claimant slowed down by a loaded machine may contest a claim late (below): while that
+        # claim stood, the gateway held the address and may send from it (seen once in CI: 235
+        # stood 187 ms, with 127250/127251/127257 and the proprietary PGNs in it). So data is
+        # allowed only from an address of the gateway's own claim, from 250 ms after that claim
+        # until 0.1 s after the claimant's contest of it, and nothing after the cannot-claim.
+        theirs = claims_of_base(raw, base)
+
+        def held(t, src):
+            for tc, s in mine:
+                if s != src or s == 254 or t < tc + 0.25:
+                    continue
+                contest = [u for u, s2 in theirs if s2 == src and u > tc]
+                if not contest or t < min(contest) + 0.1:
+                    return True
+            return False
+
+        data = [(t, parse_id(cid)[1], parse_id(cid)[2]) for t, cid, _, _ in raw
+                if parse_id(cid)[1] not in (60928, 59904)]
+        stray = [d for d in data if not held(d[0], d[2])]
+        self.assertEqual(stray, [], "frames other than claims while no address is held")
+        self.assertFalse([d for d in data if d[0] > t_cc], "data after the cannot-claim")
+        if data:
+            print(f"(a late defender let a claim stand: {len(data)} data frames from "
+                  f"{sorted({d[2] for d in data})} while it did)")
         env.stop_claimant(comp)
         exits = [e for e in read_claimant_log(comp) if e["kind"] == "exit"]
         self.assertEqual(len(exits[-1]["held"]), 253, "the claimant lost addresses")
