@@ -14,8 +14,9 @@
 // medians of the last 5 and the last 15 arrival intervals: a stall adds one long interval and a
 // few short ones, which the medians ignore; a slower device is learnt within 3 lines, a faster
 // one within 8 (meanwhile the stamps are the arrivals: a period too long never binds). The
-// envelope then uses the median over spans of several lines (an anchor k lines back multiplies
-// the period's error by k; a span of L lines divides the arrivals' jitter by L).
+// envelope then uses a period measured over L lines (between the two farthest-apart recent lines
+// it left at their arrival, else the median over spans of half the recent run) and anchors at
+// most L lines back: an anchor k lines back multiplies the period's error by k.
 // "Recent" is the lines that arrived within the horizon before this one (at most 64 of them) at
 // the same cadence (their period within 25 % of today's: lines from before a change of the
 // output rate would count the distance in the wrong unit):
@@ -47,7 +48,7 @@ class SampleCadence {
   std::optional<Clock::time_point> stamp(Clock::time_point arrival) noexcept;
 
   // The device's sample period, the robust estimate from the arrival intervals (stamp() refines
-  // it over spans of lines); nullopt until 3 intervals are known.
+  // it over several lines); nullopt until 3 intervals are known.
   std::optional<Clock::duration> period() const noexcept;
 
   // Forget the stream (the sensor reconnected or changed mode).
