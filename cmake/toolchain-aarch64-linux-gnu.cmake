@@ -20,7 +20,15 @@ set(CMAKE_CXX_COMPILER aarch64-linux-gnu-g++)
 set(CMAKE_FIND_ROOT_PATH /usr/aarch64-linux-gnu)
 set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 
+# The guest runs on the multiarch arm64 runtime (libc6:arm64, libstdc++6:arm64 and the libraries
+# of the :arm64 -dev packages, as on a Debian arm64 machine): the interpreter the binaries name,
+# /lib/ld-linux-aarch64.so.1, is on the build machine, so qemu needs no -L. Not
+# `-L /usr/aarch64-linux-gnu`: that took ld.so from the cross toolchain's libc6-arm64-cross
+# (2.36-8cross1) while ld.so still found libc.so.6 of libc6:arm64 (2.36-9+deb12u15) in
+# /lib/aarch64-linux-gnu, and the two disagree on glibc's private layout: the first
+# pthread_create looped for ever in the thread-stack cache, so every test that starts a thread
+# (the pty reader tests) hung.
 find_program(CGW_QEMU_AARCH64 qemu-aarch64-static)
 if(CGW_QEMU_AARCH64)
-  set(CMAKE_CROSSCOMPILING_EMULATOR ${CGW_QEMU_AARCH64} -L /usr/aarch64-linux-gnu)
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${CGW_QEMU_AARCH64})
 endif()
