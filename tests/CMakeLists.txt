@@ -6,8 +6,16 @@
 # tests/support/test_paths.hpp): the other test objects stay the same from any clone.
 add_library(cgw_test_paths STATIC support/test_paths.cpp)
 target_include_directories(cgw_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+# A cross build's tests start the tree's programs through the emulator that CTest starts them
+# with (qemu-aarch64-static: the host kernel cannot exec an arm64 binary without binfmt_misc,
+# and a qemu-user guest's execve of the host's qemu runs natively).
+set(_cgw_emulator "")
+if(CMAKE_CROSSCOMPILING AND CMAKE_CROSSCOMPILING_EMULATOR)
+  list(GET CMAKE_CROSSCOMPILING_EMULATOR 0 _cgw_emulator)
+endif()
 target_compile_definitions(cgw_test_paths PRIVATE
-  CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CGW_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  CGW_TEST_EMULATOR="${_cgw_emulator}")
 target_link_libraries(cgw_test_paths PRIVATE cgw::warnings)
 
 add_subdirectory(foundation)

@@ -12,4 +12,9 @@ const std::string& binary_dir() {
   return dir;
 }
 
+const std::string& program_emulator() {
+  static const std::string emulator = CGW_TEST_EMULATOR;
+  return emulator;
+}
+
 }  // namespace cgw::test

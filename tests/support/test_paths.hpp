@@ -11,5 +11,9 @@ namespace cgw::test {
 
 const std::string& source_dir();  // the checkout, absolute
 const std::string& binary_dir();  // the build tree, absolute
+// The program that runs the tree's executables on this host: empty on a native build, the
+// cross build's CMAKE_CROSSCOMPILING_EMULATOR (qemu-aarch64-static) otherwise. A test that
+// starts one of the tree's programs puts it in front.
+const std::string& program_emulator();
 
 }  // namespace cgw::test
