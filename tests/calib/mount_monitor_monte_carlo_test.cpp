@@ -68,10 +68,12 @@ DriveResult drive(std::uint64_t seed, bool with_tilt, const std::string& script,
   return r;
 }
 
-TEST(MountMonitorMonteCarlo, NoFalseAlarmIn200DrivesWithoutARemount) {
+// With and without the device's tilt: two cases, not one loop, so that the four cases are of a
+// size and run side by side in shards (under ASan and qemu the loop was the run's long pole).
+void no_false_alarm_case(bool with_tilt) {
   const MountMonitorSettings settings;
   const double arl_blocks = cusum_false_alarm_arl(settings.cusum, 2);
-  for (bool with_tilt : {true, false}) {
+  {
     int false_alarms = 0;
     std::uint64_t blocks = 0;
     for (int i = 0; i < kDrives; ++i) {
@@ -93,6 +95,14 @@ TEST(MountMonitorMonteCarlo, NoFalseAlarmIn200DrivesWithoutARemount) {
     EXPECT_EQ(false_alarms, 0) << (with_tilt ? "with tilt" : "no tilt");
     EXPECT_GT(blocks_per_drive, 5.0);  // the drives did exercise the test
   }
+}
+
+TEST(MountMonitorMonteCarlo, NoFalseAlarmIn200DrivesWithoutARemountWithTilt) {
+  no_false_alarm_case(true);
+}
+
+TEST(MountMonitorMonteCarlo, NoFalseAlarmIn200DrivesWithoutARemountNoTilt) {
+  no_false_alarm_case(false);
 }
 
 void remount_case(double shift_deg) {
