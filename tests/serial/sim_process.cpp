@@ -29,8 +29,7 @@ SimProcess::SimProcess(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
   posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
   std::vector<std::string> argv_storage;
-  if (!cgw::test::program_emulator().empty())
-    argv_storage.push_back(cgw::test::program_emulator());
+  if (!cgw::test::program_emulator().empty()) argv_storage.push_back(cgw::test::program_emulator());
   argv_storage.push_back(compass_sim_path());
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
