@@ -15,8 +15,8 @@ cgw_add_script_test(calib_compass_calibrate_cli
 # The integrity monitors (mount shift, field disturbance) on compass-sim drives played in-process.
 cgw_add_unit_test(calib_monitor_test SOURCES mount_monitor_test.cpp field_disturbance_test.cpp
                   LIBS cgw::calib cgw::compass_sim_core)
-# 1,000 simulated 30-min drives in-process: about 20-30 s on the build VM (docs/calibration.md),
-# minutes under ASan at -O1. An executable of its own, and where CTest runs one test per
+# 800 simulated 30-min drives in-process (200 per case): about 20-30 s on the build VM
+# (docs/calibration.md), minutes under ASan at -O1. An executable of its own, and where CTest runs one test per
 # executable (CGW_CTEST_PER_CASE=OFF) one shard per case, so that its four cases run side by side.
 cgw_add_unit_test(calib_mount_monitor_monte_carlo_test SOURCES mount_monitor_monte_carlo_test.cpp
                   LIBS cgw::calib cgw::compass_sim_core SHARDS 4)

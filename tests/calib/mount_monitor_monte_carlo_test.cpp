@@ -73,28 +73,26 @@ DriveResult drive(std::uint64_t seed, bool with_tilt, const std::string& script,
 void no_false_alarm_case(bool with_tilt) {
   const MountMonitorSettings settings;
   const double arl_blocks = cusum_false_alarm_arl(settings.cusum, 2);
-  {
-    int false_alarms = 0;
-    std::uint64_t blocks = 0;
-    for (int i = 0; i < kDrives; ++i) {
-      const auto seed = static_cast<std::uint64_t>(1000 + i);
-      const DriveResult r = drive(seed, with_tilt, "drive 30 " + std::to_string(seed), 1e9);
-      if (r.suspected) ++false_alarms;
-      blocks += r.blocks;
-    }
-    const double blocks_per_drive = static_cast<double>(blocks) / kDrives;
-    std::printf(
-        "no remount, %s: %d false ShiftSuspected in %d drives of %.0f min; %.1f blocks "
-        "(360 deg of turning) per drive; CUSUM k=%.2f h=%.1f gives %.3g blocks per false "
-        "alarm, i.e. an expected %.2e false alarms per drive, %.3f in all %d drives; "
-        "observed 0/%d bounds the rate below %.4f per drive (95 %%, rule of three)\n",
-        with_tilt ? "with tilt" : "no tilt", false_alarms, kDrives, kDriveMinutes, blocks_per_drive,
-        settings.cusum.reference_k, settings.cusum.threshold_h, arl_blocks,
-        blocks_per_drive / arl_blocks, blocks_per_drive / arl_blocks * kDrives, kDrives, kDrives,
-        3.0 / kDrives);
-    EXPECT_EQ(false_alarms, 0) << (with_tilt ? "with tilt" : "no tilt");
-    EXPECT_GT(blocks_per_drive, 5.0);  // the drives did exercise the test
+  int false_alarms = 0;
+  std::uint64_t blocks = 0;
+  for (int i = 0; i < kDrives; ++i) {
+    const auto seed = static_cast<std::uint64_t>(1000 + i);
+    const DriveResult r = drive(seed, with_tilt, "drive 30 " + std::to_string(seed), 1e9);
+    if (r.suspected) ++false_alarms;
+    blocks += r.blocks;
   }
+  const double blocks_per_drive = static_cast<double>(blocks) / kDrives;
+  std::printf(
+      "no remount, %s: %d false ShiftSuspected in %d drives of %.0f min; %.1f blocks "
+      "(360 deg of turning) per drive; CUSUM k=%.2f h=%.1f gives %.3g blocks per false "
+      "alarm, i.e. an expected %.2e false alarms per drive, %.3f in all %d drives; "
+      "observed 0/%d bounds the rate below %.4f per drive (95 %%, rule of three)\n",
+      with_tilt ? "with tilt" : "no tilt", false_alarms, kDrives, kDriveMinutes, blocks_per_drive,
+      settings.cusum.reference_k, settings.cusum.threshold_h, arl_blocks,
+      blocks_per_drive / arl_blocks, blocks_per_drive / arl_blocks * kDrives, kDrives, kDrives,
+      3.0 / kDrives);
+  EXPECT_EQ(false_alarms, 0) << (with_tilt ? "with tilt" : "no tilt");
+  EXPECT_GT(blocks_per_drive, 5.0);  // the drives did exercise the test
 }
 
 TEST(MountMonitorMonteCarlo, NoFalseAlarmIn200DrivesWithoutARemountWithTilt) {
