@@ -1,11 +1,12 @@
 #include "calib/ellipse_fit.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 
 namespace cgw::calib {
 
@@ -61,6 +62,72 @@ void canonicalise(EllipseFit& e) noexcept {
   if (e.angle_rad <= -kPi / 2.0) e.angle_rad += kPi;
 }
 
+// The eigen-decompositions below are closed forms, not Eigen's iterative solvers: the problems are
+// 2x2 symmetric and 3x3 with real eigenvalues, and EigenSolver<Matrix3d> with
+// SelfAdjointEigenSolver<Matrix2d> made this file the slowest of the build (50 CPU-s with UBSan,
+// 40 of them instantiating the two solvers), compiled again in each of CI's trees.
+
+// Eigenvalues (ascending) of the symmetric [a b; b c], and the angle of the eigenvector of the
+// smaller one.
+struct SymmetricEigen2 {
+  double lower = 0.0, upper = 0.0;
+  double lower_angle_rad = 0.0;  // direction of the eigenvector of `lower` (modulo pi)
+};
+
+SymmetricEigen2 symmetric_eigen2(double a, double b, double c) noexcept {
+  const double mean = (a + c) / 2.0;
+  const double radius = std::hypot((a - c) / 2.0, b);
+  const double det = a * c - b * b;
+  SymmetricEigen2 r;
+  // The root of the larger magnitude directly, the other from the determinant: no cancellation.
+  if (mean >= 0.0) {
+    r.upper = mean + radius;
+    r.lower = r.upper != 0.0 ? det / r.upper : 0.0;
+  } else {
+    r.lower = mean - radius;
+    r.upper = det / r.lower;
+  }
+  // The eigenvector of the upper eigenvalue is at atan2(2b, a - c) / 2; the lower's is normal.
+  r.lower_angle_rad = std::atan2(2.0 * b, a - c) / 2.0 + std::numbers::pi / 2.0;
+  return r;
+}
+
+// The real eigenvalues of a 3x3 matrix whose eigenvalues are all real (the ellipse problem's
+// C1^-1 * S: S is positive semi-definite, so its generalised eigenvalues are real), from the
+// characteristic cubic by the trigonometric method. Rounding can make the discriminant slightly
+// negative; the cosine's argument is clamped, which returns the nearest real triple.
+std::array<double, 3> real_eigenvalues3(const Eigen::Matrix3d& m) noexcept {
+  const double tr = m.trace();
+  const double minors = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0) + m(0, 0) * m(2, 2) -
+                        m(0, 2) * m(2, 0) + m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1);
+  const double det = m.determinant();
+  // lambda = t + tr/3 turns lambda^3 - tr lambda^2 + minors lambda - det into t^3 + p t + q.
+  const double shift = tr / 3.0;
+  const double p = minors - tr * tr / 3.0;
+  const double q = -2.0 * tr * tr * tr / 27.0 + tr * minors / 3.0 - det;
+  if (!(p < 0.0)) return {shift, shift, shift};  // a triple root (p = 0) or rounding about it
+  const double r = std::sqrt(-p / 3.0);
+  const double arg = std::clamp(-q / (2.0 * r * r * r), -1.0, 1.0);
+  const double phi = std::acos(arg) / 3.0;
+  constexpr double kThird = 2.0 * std::numbers::pi / 3.0;
+  return {shift + 2.0 * r * std::cos(phi), shift + 2.0 * r * std::cos(phi - kThird),
+          shift + 2.0 * r * std::cos(phi + kThird)};
+}
+
+// A unit vector spanning the null space of (m - lambda I), lambda an eigenvalue: the longest
+// cross product of two of its rows (each row is orthogonal to the eigenvector).
+Eigen::Vector3d eigenvector3(const Eigen::Matrix3d& m, double lambda) noexcept {
+  const Eigen::Matrix3d a = m - lambda * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d r0 = a.row(0).transpose(), r1 = a.row(1).transpose(),
+                        r2 = a.row(2).transpose();
+  Eigen::Vector3d best = r0.cross(r1);
+  for (const Eigen::Vector3d& v : {r0.cross(r2), r1.cross(r2)}) {
+    if (v.squaredNorm() > best.squaredNorm()) best = v;
+  }
+  const double n = best.norm();
+  return n > 0.0 ? Eigen::Vector3d(best / n) : Eigen::Vector3d::Zero();
+}
+
 // Algebraic fit in normalised coordinates.
 std::optional<EllipseFit> algebraic_normalised(const std::vector<Eigen::Vector2d>& q) noexcept {
   Eigen::Matrix3d s1 = Eigen::Matrix3d::Zero(), s2 = Eigen::Matrix3d::Zero(),
@@ -81,12 +148,11 @@ std::optional<EllipseFit> algebraic_normalised(const std::vector<Eigen::Vector2d
   mc.row(0) = m.row(2) / 2.0;
   mc.row(1) = -m.row(1);
   mc.row(2) = m.row(0) / 2.0;
-  const Eigen::EigenSolver<Eigen::Matrix3d> es(mc);
-  if (es.info() != Eigen::Success) return std::nullopt;
+  if (!mc.allFinite()) return std::nullopt;
   Eigen::Vector3d a1 = Eigen::Vector3d::Zero();
   double best = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d v = es.eigenvectors().col(k).real();
+  for (const double lambda : real_eigenvalues3(mc)) {
+    const Eigen::Vector3d v = eigenvector3(mc, lambda);
     const double cond = 4.0 * v(0) * v(2) - v(1) * v(1);
     if (cond > best) {
       best = cond;
@@ -101,17 +167,14 @@ std::optional<EllipseFit> algebraic_normalised(const std::vector<Eigen::Vector2d
   h << 2.0 * A, B, B, 2.0 * C;
   const Eigen::Vector2d c = h.ldlt().solve(Eigen::Vector2d(-D, -E));
   const double f0 = F + (D * c.x() + E * c.y()) / 2.0;
-  Eigen::Matrix2d qf;
-  qf << A, B / 2.0, B / 2.0, C;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> qs(qf);
-  const Eigen::Vector2d mu = qs.eigenvalues();  // ascending: mu(0) -> major axis
-  if (!(mu(0) * -f0 > 0.0) || !(mu(1) * -f0 > 0.0)) return std::nullopt;
+  // The quadratic form [A B/2; B/2 C]: its smaller eigenvalue belongs to the major axis.
+  const SymmetricEigen2 qs = symmetric_eigen2(A, B / 2.0, C);
+  if (!(qs.lower * -f0 > 0.0) || !(qs.upper * -f0 > 0.0)) return std::nullopt;
   EllipseFit e;
   e.centre = c;
-  e.semi_major = std::sqrt(-f0 / mu(0));
-  e.semi_minor = std::sqrt(-f0 / mu(1));
-  const Eigen::Vector2d major = qs.eigenvectors().col(0);
-  e.angle_rad = std::atan2(major.y(), major.x());
+  e.semi_major = std::sqrt(-f0 / qs.lower);
+  e.semi_minor = std::sqrt(-f0 / qs.upper);
+  e.angle_rad = qs.lower_angle_rad;
   if (!e.centre.allFinite() || !std::isfinite(e.semi_major) || !std::isfinite(e.semi_minor)) {
     return std::nullopt;
   }

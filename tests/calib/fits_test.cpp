@@ -92,6 +92,36 @@ TEST(EllipseFit, AlgebraicAndGeometricAreExactOnNoiseFreeData) {
   }
 }
 
+// The algebraic fit's eigen-decompositions are closed forms (a 2x2 symmetric one for the axes, a
+// cubic for the 3x3 problem): every orientation, both signs of the cross term, near-circles and
+// a 10:1 ellipse, on a short arc as well as a full turn, and far from the origin.
+TEST(EllipseFit, AlgebraicFitIsExactAtEveryOrientationAndAspect) {
+  for (double angle_deg = -85.0; angle_deg <= 90.0; angle_deg += 12.5) {
+    for (const double minor : {219.0, 170.0, 60.0, 22.0}) {
+      for (const double span_deg : {360.0, 120.0}) {
+        SCOPED_TRACE(testing::Message()
+                     << "angle " << angle_deg << " minor " << minor << " span " << span_deg);
+        const Eigen::Vector2d c(-400.0, 250.0);
+        const auto pts =
+            ellipse_points(c, 220.0, minor, deg_to_rad(angle_deg), -30.0, span_deg, 200);
+        const auto e = fit_ellipse_algebraic(pts);
+        ASSERT_TRUE(e);
+        EXPECT_NEAR(e->centre.x(), c.x(), 1e-6);
+        EXPECT_NEAR(e->centre.y(), c.y(), 1e-6);
+        EXPECT_NEAR(e->semi_major, 220.0, 1e-6);
+        EXPECT_NEAR(e->semi_minor, minor, 1e-6);
+        // In (-pi/2, pi/2], and an axis is the same modulo 180 degrees (at 90 rounding may give
+        // -89.99999...). A near-circle's angle is poorly determined, so only checked otherwise.
+        EXPECT_GT(e->angle_rad, -std::numbers::pi / 2.0);
+        EXPECT_LE(e->angle_rad, std::numbers::pi / 2.0);
+        if (minor < 200.0) {
+          EXPECT_NEAR(std::remainder(rad_to_deg(e->angle_rad) - angle_deg, 180.0), 0.0, 1e-5);
+        }
+      }
+    }
+  }
+}
+
 TEST(EllipseFit, GeometricRefinementReducesTheOrthogonalResidualOnNoisyPartialData) {
   const auto pts =
       ellipse_points({0.0, 0.0}, 200.0, 150.0, deg_to_rad(-40.0), 20.0, 200.0, 300, 4.0, 11);
