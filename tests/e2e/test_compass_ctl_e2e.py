@@ -380,7 +380,11 @@ def check_watch_on_a_pty(test):
     test.assertAlmostEqual(float(m.group(2)), 10.0, delta=2.5)
     test.assertRegex(last, r"field +x -?\d+\.\d+")
     test.assertRegex(last, r"drops +kernel rx \d+, over budget \d+")
-    test.assertEqual(int(redraws[-1]), last.count("\n"), "cursor moved up over the old table")
+    # Each redraw moves up over the screen before it, which may be a line shorter than the next
+    # (a row appears with its message's first frame). Comparing the last redraw with the last
+    # screen failed when that row came just before the end.
+    for k, up in enumerate(redraws):
+        test.assertEqual(int(up), screens[k].count("\n"), f"redraw {k} moved up over the old table")
 
 
 class E2eCtlRetry(unittest.TestCase):
