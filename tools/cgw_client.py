@@ -1,13 +1,14 @@
 """A small CAN client of compass-gateway for tests and the demo: it speaks to the gateway over
-SocketCAN (python-can) and decodes every frame with the SHIPPED DBC through a third-party DBC
-library (canmatrix), so what it reports is what any DBC-based tool on the bus would see.
+SocketCAN (tools/socketcan.py, the standard library's CAN_RAW socket) and decodes every frame
+with the SHIPPED DBC through a third-party DBC library (canmatrix), so what it reports is what
+any DBC-based tool on the bus would see.
 
 The DBC is one of node 0 (the shipped one, or `compass-decode --print-dbc --extended` for 29-bit
 identifiers); the client moves its identifiers to `node_id`. With 29-bit identifiers the command
 pair is addressed (J1939 Proprietary A, PGN 0xEF00): the client sends GatewayCommand from its own
 `source_address` to the node and takes only the GatewayCommandAcks addressed back to it.
 
-Run with Debian's interpreter (/usr/bin/python3), which has python3-can and python3-canmatrix.
+Run with Debian's interpreter (/usr/bin/python3), which has python3-canmatrix.
 """
 
 import contextlib
@@ -17,7 +18,7 @@ import os
 import sys
 import time
 
-import can  # python3-can
+from socketcan import CanSocket, Frame  # noqa: E402 (tools/, next to this file)
 
 with contextlib.redirect_stderr(io.StringIO()):  # canmatrix lists its optional formats on import
     import canmatrix.formats
@@ -77,7 +78,7 @@ class GatewayClient:
             self.db = canmatrix.formats.loadp_flat(dbc_path)
         self.node_id = node_id
         self.source_address = source_address  # 29-bit identifiers only
-        self.bus = can.Bus(interface="socketcan", channel=channel, receive_own_messages=False)
+        self.bus = CanSocket(channel)
         self.frames = {}
         for f in self.db.frames:
             ident = node_frame_id(f, node_id, source_address)
@@ -91,17 +92,23 @@ class GatewayClient:
         self.sequence = 0
 
     def close(self):
-        self.bus.shutdown()
+        self.bus.close()
 
     def frame(self, name):
         return self.db.frame_by_name(name)
 
-    def decode(self, msg):
+    def _frame_of(self, msg):
+        """The DBC frame of a received frame, or None (not ours, remote, wrong length)."""
         f = self.frames.get((msg.arbitration_id, msg.is_extended_id))
-        if f is None or msg.is_error_frame or msg.is_remote_frame:
+        if f is None or msg.is_error_frame or msg.is_remote_frame or len(msg.data) != f.size:
             return None
-        if len(msg.data) != f.size:
-            return None
+        return f
+
+    def decode(self, msg):
+        f = self._frame_of(msg)
+        return None if f is None else self._decode(f, msg)
+
+    def _decode(self, f, msg):
         decoded = f.decode(bytes(msg.data))
         values, named = {}, {}
         for sig_name, d in decoded.items():
@@ -132,20 +139,26 @@ class GatewayClient:
                 return d
 
     def collect(self, seconds, names=None):
+        """Every frame of the next `seconds` s (of the messages `names` only, when given). One
+        clock read per frame, and only the kept frames decoded: inside the vcan runner a clock
+        read is a system call, and the decode is most of this process's CPU."""
         out = []
         deadline = time.monotonic() + seconds
-        while time.monotonic() < deadline:
-            d = self.receive(max(0.0, min(0.2, deadline - time.monotonic())))
-            if d is not None and (names is None or d.name in names):
-                out.append(d)
-        return out
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0:
+                return out
+            msg = self.bus.recv(min(0.2, left))
+            f = None if msg is None else self._frame_of(msg)
+            if f is not None and (names is None or f.name in names):
+                out.append(self._decode(f, msg))
 
     def send_raw(self, data, dlc=None, remote=False):
         f = self.frame("GatewayCommand")
         can_id = node_frame_id(f, self.node_id, self.source_address)
-        msg = can.Message(arbitration_id=can_id, is_extended_id=f.arbitration_id.extended,
-                          data=b"" if remote else bytes(data), is_remote_frame=remote,
-                          dlc=dlc if dlc is not None else (0 if remote else len(data)))
+        msg = Frame(can_id, is_extended_id=f.arbitration_id.extended,
+                    data=b"" if remote else bytes(data), is_remote_frame=remote,
+                    dlc=dlc if dlc is not None else (0 if remote else len(data)))
         self.bus.send(msg)
 
     def encode_command(self, opcode, sequence, argument=0):

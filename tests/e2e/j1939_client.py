@@ -4,8 +4,8 @@ the kernel's J1939 stack (a CAN_J1939 datagram socket: BAM reassembled by the ke
 ECU would get it), DM1/DM2 decoding per J1939-73, and canmatrix decoding with the SHIPPED
 dbc/compass_gateway_j1939.dbc.
 
-Run inside tools/vcan-run (vcan0, can-j1939 loaded) with Debian's /usr/bin/python3 (python3-can,
-python3-canmatrix).
+Run inside tools/vcan-run (vcan0, can-j1939 loaded) with Debian's /usr/bin/python3
+(python3-canmatrix).
 """
 
 import contextlib

@@ -1,14 +1,14 @@
-"""A small NMEA 2000 service-tool client of compass-gateway for the e2e tests: python-can on a
-SocketCAN interface, sending the proprietary calibration commands (PGN 61184 addressed to the
-gateway) from a tool address and decoding the gateway's proprietary PGNs with the SHIPPED NMEA 2000
-DBC (dbc/compass_gateway_nmea2000.dbc) through canmatrix.
+"""A small NMEA 2000 service-tool client of compass-gateway for the e2e tests: a raw SocketCAN
+socket (tools/socketcan.py), sending the proprietary calibration commands (PGN 61184 addressed to
+the gateway) from a tool address and decoding the gateway's proprietary PGNs with the SHIPPED
+NMEA 2000 DBC (dbc/compass_gateway_nmea2000.dbc) through canmatrix.
 
 Frames are matched to DBC messages by PGN, never by the full CAN ID: the DBC IDs carry the default
 addresses (gateway 35, tool 249), but the gateway's source address is whatever it claimed. A
 proprietary frame is only taken as ours when its header carries our manufacturer code and
 industry code 4 (Marine); another maker's frame on the same PGN is not decoded.
 
-Run with Debian's interpreter (/usr/bin/python3), which has python3-can and python3-canmatrix.
+Run with Debian's interpreter (/usr/bin/python3), which has python3-canmatrix.
 """
 
 import contextlib
@@ -17,13 +17,14 @@ import os
 import sys
 import time
 
-import can  # python3-can
 
 with contextlib.redirect_stderr(io.StringIO()):  # canmatrix lists its optional formats on import
     import canmatrix.formats
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_DIR = os.environ.get("CGW_SOURCE_DIR", os.path.join(HERE, "..", ".."))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tools"))
+from socketcan import CanSocket, Frame  # noqa: E402
 DEFAULT_DBC = os.path.join(SOURCE_DIR, "dbc", "compass_gateway_nmea2000.dbc")
 
 OPCODES = {
@@ -114,7 +115,7 @@ class N2kClient:
         self.address = address
         self.gateway_address = gateway_address  # None: take frames from any source address
         self.manufacturer_code = manufacturer_code
-        self.bus = can.Bus(interface="socketcan", channel=channel, receive_own_messages=False)
+        self.bus = CanSocket(channel)
         # PGN -> DBC frames (61184 has two: the command to the gateway, the ack to the tool).
         self.by_pgn = {}
         for f in self.db.frames:
@@ -124,7 +125,7 @@ class N2kClient:
         self.claims = {}  # source address -> NAME, of every 60928 seen
 
     def close(self):
-        self.bus.shutdown()
+        self.bus.close()
 
     def frame(self, name):
         return self.db.frame_by_name(name)
@@ -195,11 +196,12 @@ class N2kClient:
             if d is not None and predicate(d):
                 return d
 
+    # One clock read per frame: inside the vcan runner each is a system call.
     def collect(self, seconds, names=None):
         out = []
         deadline = time.monotonic() + seconds
-        while time.monotonic() < deadline:
-            d = self.receive(max(0.0, min(0.2, deadline - time.monotonic())))
+        while (left := deadline - time.monotonic()) > 0:
+            d = self.receive(min(0.2, left))
             if d is not None and (names is None or d.name in names):
                 out.append(d)
         return out
@@ -207,8 +209,8 @@ class N2kClient:
     def collect_raw(self, seconds):
         out = []
         deadline = time.monotonic() + seconds
-        while time.monotonic() < deadline:
-            m = self.bus.recv(max(0.0, min(0.2, deadline - time.monotonic())))
+        while (left := deadline - time.monotonic()) > 0:
+            m = self.bus.recv(min(0.2, left))
             if m is not None:
                 out.append(m)
         return out
@@ -220,8 +222,8 @@ class N2kClient:
     # --- network management ----------------------------------------------------------------
 
     def send_request(self, pgn, destination=GLOBAL):
-        msg = can.Message(arbitration_id=make_id(6, PGN_ISO_REQUEST, self.address, destination),
-                          is_extended_id=True, data=pgn.to_bytes(3, "little"))
+        msg = Frame(make_id(6, PGN_ISO_REQUEST, self.address, destination),
+                    is_extended_id=True, data=pgn.to_bytes(3, "little"))
         self.bus.send(msg)
 
     def discover_gateway(self, timeout=2.0, device_function=160):
@@ -266,10 +268,10 @@ class N2kClient:
         dst = self.gateway_address if destination is None else destination
         if dst is None:
             raise RuntimeError("gateway address unknown (discover_gateway first)")
-        msg = can.Message(arbitration_id=make_id(6, PGN_PROPRIETARY_ADDRESSED, self.address, dst),
-                          is_extended_id=True, data=b"" if remote else bytes(data),
-                          is_remote_frame=remote,
-                          dlc=dlc if dlc is not None else (0 if remote else len(data)))
+        msg = Frame(make_id(6, PGN_PROPRIETARY_ADDRESSED, self.address, dst),
+                    is_extended_id=True, data=b"" if remote else bytes(data),
+                    is_remote_frame=remote,
+                    dlc=dlc if dlc is not None else (0 if remote else len(data)))
         self.bus.send(msg)
 
     def next_sequence(self):

@@ -17,11 +17,10 @@ import tempfile
 import time
 import unittest
 
-import can  # python3-can (Debian), as tools/cgw_client.py uses it
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness  # noqa: E402
 from harness import Env, angle_diff_deg, mean, run_calibration, wait_heading  # noqa: E402
+from socketcan import Frame  # noqa: E402 (tools/, on the path harness sets)
 
 ALPHA, BETA = 3.0, -2.0  # injected misalignment, degrees
 NOISE_UT = 0.05
@@ -534,9 +533,8 @@ class E2eExtendedIds(unittest.TestCase):
         # The old 29-bit command ID (Proprietary B 0xFF43, the gateway's own address as source)
         # is nothing any more; neither is a command to another node.
         raw = tool.encode_command("RequestStatus", 13)
-        tool.bus.send(can.Message(arbitration_id=0x18FF4300 | self.NODE, is_extended_id=True,
-                                  data=raw))
-        tool.bus.send(can.Message(arbitration_id=0x18EF24F9, is_extended_id=True, data=raw))
+        tool.bus.send(Frame(0x18FF4300 | self.NODE, is_extended_id=True, data=raw))
+        tool.bus.send(Frame(0x18EF24F9, is_extended_id=True, data=raw))
         self.assertIsNone(tool.wait_for(lambda d: d.name == "GatewayCommandAck", 1.0))
 
         # The cumulative counters: lines accepted grow by about the compass rate (10 Hz).

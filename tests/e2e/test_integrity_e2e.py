@@ -49,8 +49,8 @@ class Timeline:
 
     def __init__(self, client, sim):
         self.client = client
-        # python-can stamps frames with time.time(); the simulator's clock started at sim.started
-        # (monotonic).
+        # Frames carry the kernel's receive time (SO_TIMESTAMP: the wall clock, as time.time());
+        # the simulator's clock started at sim.started (monotonic).
         self.wall0 = time.time() - (time.monotonic() - sim.started)
         self.sim = sim
         self.frames = []
