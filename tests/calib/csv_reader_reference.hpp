@@ -116,8 +116,12 @@ inline bool parse_row(std::string_view line, std::size_t line_no, const Header& 
     double x = 0.0;
     const NumberStatus st = parse_number(fields[i], x);
     const bool required = col == kMx || col == kMy || col == kMz;
-    const std::string prefix = where(line_no, i + 1) + "'" + std::string(kNames[col]) +
-                               "' value '" + std::string(fields[i]);
+    // Built only for an error: built for every field, it was most of this oracle's time under
+    // ASan (three allocations per field, each with its stack trace recorded).
+    const auto prefix = [&] {
+      return where(line_no, i + 1) + "'" + std::string(kNames[col]) + "' value '" +
+             std::string(fields[i]);
+    };
     switch (st) {
       case NumberStatus::ok:
         v[col] = x;
@@ -130,13 +134,13 @@ inline bool parse_row(std::string_view line, std::size_t line_no, const Header& 
         }
         break;
       case NumberStatus::not_a_number:
-        err = {line_no, i + 1, prefix + "' is not a number"};
+        err = {line_no, i + 1, prefix() + "' is not a number"};
         return false;
       case NumberStatus::non_finite:
-        err = {line_no, i + 1, prefix + "' is not finite"};
+        err = {line_no, i + 1, prefix() + "' is not finite"};
         return false;
       case NumberStatus::out_of_range:
-        err = {line_no, i + 1, prefix + "' is out of the range of a double"};
+        err = {line_no, i + 1, prefix() + "' is out of the range of a double"};
         return false;
     }
   }
@@ -154,9 +158,13 @@ inline bool parse_row(std::string_view line, std::size_t line_no, const Header& 
 
 }  // namespace detail
 
-inline CsvResult read_calibration_csv(std::istream& in, bool skip_invalid) {
+// rows_hint: room to reserve for the samples (a reallocation copies all of them, and under ASan
+// each large one is fresh pages to fault in and poison).
+inline CsvResult read_calibration_csv(std::istream& in, bool skip_invalid,
+                                      std::size_t rows_hint = 0) {
   using namespace detail;
   CsvResult r;
+  r.data.samples.reserve(rows_hint);
   Header header;
   bool have_header = false;
   std::string raw;
@@ -194,7 +202,8 @@ inline CsvResult read_calibration_csv(std::istream& in, bool skip_invalid) {
 
 inline CsvResult read_calibration_csv(std::string_view text, bool skip_invalid) {
   std::istringstream in{std::string(text)};
-  return read_calibration_csv(in, skip_invalid);
+  return read_calibration_csv(in, skip_invalid,
+                              static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')));
 }
 
 }  // namespace cgw::calib::cli::reference
