@@ -298,13 +298,22 @@ class E2eIntegrityDisturbance(unittest.TestCase):
         self.assertGreaterEqual(t_f1, t_d1 - period, "cleared before the disturbance ended")
         self.assertLessEqual(clear_samples, 10)
         # Flagged only around the disturbance, Ok before and after; the heading is published
-        # throughout (the measured one, degraded: there is no other heading source).
+        # throughout (the measured one, degraded: there is no other heading source). The one
+        # not-available heading allowed is the liveness frame, which goes out when no sample came
+        # for 1.5 periods (gateway/pipeline/on_sample_tx.hpp): a stall of the loaded runner makes
+        # one (it did, in a CI run four vcan tests at a time). So it must follow such a gap, be
+        # rare, and carries no disturbance flag (it has no sample to flag).
         for h in heads:
             if tl.t(h) < t_d0 or tl.t(h) > t_f1:
                 self.assertEqual(h.named["SensorState"], "Ok", f"at {tl.t(h):.2f} s")
-        self.assertTrue(all(h["Heading"] is not None for h in heads))
+        for prev, h in zip(heads, heads[1:]):
+            if h["Heading"] is None:
+                self.assertGreater(tl.t(h) - tl.t(prev), 1.2 * period,
+                                   f"a not-available heading at {tl.t(h):.2f} s without a gap")
+        missing = sum(1 for h in heads if h["Heading"] is None)
+        self.assertLessEqual(missing, len(heads) // 20, f"{missing} of {len(heads)} not available")
         self.assertTrue(all(h.named["SensorState"] == "FieldDisturbed" for h in heads
-                            if t_f0 <= tl.t(h) <= t_f1))
+                            if t_f0 <= tl.t(h) <= t_f1 and h["Heading"] is not None))
 
         dist = pages(tl.frames, "Disturbance")
         pre = [p for p in dist if tl.t(p) < t_d0]
