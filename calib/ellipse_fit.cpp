@@ -64,8 +64,8 @@ void canonicalise(EllipseFit& e) noexcept {
 
 // The eigen-decompositions below are closed forms, not Eigen's iterative solvers: the problems are
 // 2x2 symmetric and 3x3 with real eigenvalues, and EigenSolver<Matrix3d> with
-// SelfAdjointEigenSolver<Matrix2d> made this file the slowest of the build (50 CPU-s with UBSan,
-// 40 of them instantiating the two solvers), compiled again in each of CI's trees.
+// SelfAdjointEigenSolver<Matrix2d> made this file the slowest of the build (53.6 CPU-s with
+// UBSan, about 41 of them instantiating the two solvers), compiled again in each of CI's trees.
 
 // Eigenvalues (ascending) of the symmetric [a b; b c], and the angle of the eigenvector of the
 // smaller one.

@@ -4,8 +4,9 @@ CAN_RAW socket of the standard library (socket.AF_CAN), with the kernel's receiv
 Why not python-can: these clients run inside User-Mode Linux in the vcan tests, where every
 system call is a ptrace round trip. python-can's import alone (pkg_resources scanning every
 installed distribution) cost 2.4 s there, per test process, and its recv() made an ioctl
-(SIOCGSTAMP) and several clock reads per frame. Here a frame costs one recvmsg when frames are
-queued, and its timestamp comes with it (SO_TIMESTAMP, as candump takes it).
+(SIOCGSTAMP) and several clock reads per frame. Here a queued frame costs one recvmsg, its
+timestamp in it (SO_TIMESTAMP, as candump takes it), and the ioctl(SIOCGIFNAME) by which CPython
+names the interface of every AF_CAN recvmsg.
 
 Frame has the attribute names of python-can's Message, so decoders written for one read the
 other.
@@ -16,11 +17,8 @@ import socket
 import struct
 import time
 
-CAN_EFF_FLAG = 0x80000000
-CAN_RTR_FLAG = 0x40000000
-CAN_ERR_FLAG = 0x20000000
-CAN_EFF_MASK = 0x1FFFFFFF
-CAN_SFF_MASK = 0x000007FF
+from socket import CAN_EFF_FLAG, CAN_EFF_MASK, CAN_ERR_FLAG, CAN_RTR_FLAG, CAN_SFF_MASK
+
 SO_TIMESTAMP = 29  # <asm-generic/socket.h> SO_TIMESTAMP_OLD; the socket module does not export it
 
 # struct can_frame: can_id, len, __pad, __res0, len8_dlc, data[8].
